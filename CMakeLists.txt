@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.16)
+project(bristlebot VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The engine: model, series algebra, harmonic solve, derivation.
+add_library(bristlebot_engine STATIC
+  src/model/model.cpp
+  src/model/parameter_point.cpp
+  src/series/denominator_basis.cpp
+  src/series/rational_function.cpp
+  src/series/rings.cpp
+  src/engine/expression_graph.cpp
+  src/solve/harmonic_operator.cpp
+  src/engine/derivation.cpp
+  src/engine/derived_quantities.cpp
+  src/check/residual_check.cpp
+  src/emit/json_writer.cpp
+)
+target_include_directories(bristlebot_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bristlebot_engine PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(bristlebot_engine PUBLIC
+  BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
+  BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
+
+#add_executable(bristlebot src/cli/main.cpp src/cli/derive_command.cpp)
+#target_link_libraries(bristlebot PRIVATE bristlebot_engine CLI11::CLI11)
+
+#install(TARGETS bristlebot RUNTIME DESTINATION bin)
+install(FILES derivations/bristlebot.model DESTINATION share/bristlebot/derivations)
+
+enable_testing()
+add_subdirectory(tests)

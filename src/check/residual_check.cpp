@@ -1,0 +1,120 @@
+#include "check/residual_check.h"
+
+#include "engine/expression_graph.h"
+
+#include <sstream>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+
+namespace {
+
+// sum_j small^j x_j(tau) with e^{ik tau} = z^k.
+ex laurent(const std::vector<HarmonicList>& orders, const symbol& small, const symbol& z, std::size_t K) {
+    ex sum = 0;
+    for (std::size_t j = 0; j <= K && j < orders.size(); ++j)
+        for (const Harmonic& h : orders[j]) {
+            const ex zk = pow(z, h.k), zmk = pow(z, -h.k);
+            const ex term = h.k == 0 ? h.cos : h.cos * (zk + zmk) / 2 + h.sin * (zk - zmk) / (2 * I);
+            sum += pow(small, static_cast<int>(j)) * term;
+        }
+    return sum;
+}
+
+ex d_dtau(const ex& e, const symbol& z) { return expand(I * z * e.diff(z)); }
+
+// Polynomial arithmetic in the small parameter, truncated after order K.
+// (GiNaC's own series() drops terms of products whose factors start at
+// positive order, as seen on this model at order 6, so it is not used.)
+class Truncated {
+public:
+    Truncated(const symbol& small, std::size_t K) : small_(small), K_(static_cast<int>(K)) {}
+
+    ex operator()(const ex& e) const {
+        if (is_a<add>(e)) {
+            ex sum = 0;
+            for (const ex& t : e) sum += (*this)(t);
+            return cut(sum);
+        }
+        if (is_a<mul>(e)) {
+            ex prod = 1;
+            for (const ex& f : e) prod = cut(prod * (*this)(f));
+            return prod;
+        }
+        if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_pos_integer()) {
+            const ex base = (*this)(e.op(0));
+            ex prod = 1;
+            for (long i = 0; i < ex_to<numeric>(e.op(1)).to_long(); ++i) prod = cut(prod * base);
+            return prod;
+        }
+        if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) {
+            const ex x = (*this)(e.op(0));
+            if (!x.subs(small_ == 0).is_zero()) return e;  // constant argument
+            // Taylor polynomial: x = O(small), so K terms suffice.
+            const bool sine = is_ex_the_function(e, sin);
+            ex sum = 0, term = 1;
+            for (int i = 0; i <= K_; ++i) {
+                if (i > 0) term = cut(term * x) / i;
+                if (sine && i % 2 == 1) sum += ((i / 2) % 2 ? -1 : 1) * term;
+                if (!sine && i % 2 == 0) sum += ((i / 2) % 2 ? -1 : 1) * term;
+            }
+            return cut(sum);
+        }
+        return e;
+    }
+
+private:
+    ex cut(const ex& e) const {
+        const ex x = expand(e);
+        ex out = 0;
+        for (int i = 0; i <= K_; ++i) out += x.coeff(small_, i) * pow(small_, i);
+        return out;
+    }
+    const symbol& small_;
+    int K_;
+};
+
+}  // namespace
+
+ResidualReport check_residual(const Derivation& d) {
+    const Model& m = *d.model;
+    const ExpressionGraph graph(m);
+    const symbol z("z");
+    const std::size_t K = static_cast<std::size_t>(d.order);
+    exmap series_of;
+    for (const auto& f : m.functions) {
+        ex x = laurent(d.series.at(f.name), m.small, z, K);
+        for (int deriv = 0; deriv <= std::max(2, m.max_derivative(f.name)); ++deriv) {
+            series_of[m.derivative_symbol(f.name, deriv)] = x;
+            x = d_dtau(x, z);
+        }
+    }
+    ResidualReport report;
+    auto check = [&](const ex& model_expr, const std::string& what, int min_harmonic) {
+        if (!report.ok) return;
+        const ex s = Truncated(m.small, K)(model_expr.subs(d.point.substitutions()).subs(series_of));
+        for (std::size_t j = 0; j <= K; ++j) {
+            const ex c = expand(s.coeff(m.small, static_cast<int>(j)));
+            ++report.checked_orders;
+            const int top = c.degree(z), bottom = c.ldegree(z);
+            for (int k = bottom; k <= top; ++k) {
+                if (std::abs(k) < min_harmonic) continue;
+                if (!normal(c.coeff(z, k)).is_zero()) {
+                    std::ostringstream msg;
+                    msg << what << " has a nonzero coefficient at order " << j << ", harmonic " << k << ": "
+                        << normal(c.coeff(z, k));
+                    report.ok = false;
+                    report.failure = msg.str();
+                    return;
+                }
+            }
+        }
+    };
+    for (std::size_t i = 0; i < m.equations.size(); ++i)
+        check(graph.equation_expression(i), "equation " + std::to_string(i + 1), 0);
+    for (const auto& t : m.tunings) check(graph.output_expression(t.output), "tuned output " + t.output, t.min_harmonic);
+    return report;
+}
+
+}  // namespace bristlebot

@@ -1,0 +1,97 @@
+#include "emit/json_writer.h"
+
+#include <sstream>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+using json = nlohmann::ordered_json;
+
+std::string exact_string(const ex& e) {
+    std::ostringstream s;
+    s << dflt << e;
+    return s.str();
+}
+
+namespace {
+
+json series_json(const Derivation& d, const std::vector<HarmonicList>& orders) {
+    json list = json::array();
+    for (const HarmonicList& hl : orders) {
+        json entry = json::array();
+        for (const Harmonic& h : hl) {
+            json jh;
+            jh["k"] = h.k;
+            jh["cos"] = exact_string(h.cos);
+            jh["sin"] = exact_string(h.sin);
+            if (d.point.all_numeric()) {
+                jh["cos_value"] = d.value(h.cos);
+                jh["sin_value"] = d.value(h.sin);
+            }
+            entry.push_back(jh);
+        }
+        list.push_back(entry);
+    }
+    return list;
+}
+
+json exact_list(const Derivation& d, const std::vector<ex>& values, bool with_value) {
+    json list = json::array();
+    for (const ex& v : values) {
+        json e;
+        e["exact"] = exact_string(v);
+        if (with_value) e["value"] = d.value(v);
+        list.push_back(e);
+    }
+    return list;
+}
+
+}  // namespace
+
+json to_json(const Derivation& d) {
+    const bool numeric_point = d.point.all_numeric();
+    json j;
+    j["model"] = d.model->name;
+    j["order"] = d.order;
+    json params = json::object();
+    for (const auto& p : d.model->parameters) {
+        json e;
+        const ex v = ex(p.symbol).subs(d.point.substitutions());
+        e["exact"] = exact_string(v);
+        const ex nv = v.subs(d.point.numeric_substitutions()).evalf();
+        if (is_a<numeric>(nv)) e["value"] = ex_to<numeric>(nv).to_double();
+        for (const auto& entry : d.point.entries())
+            if (entry.name == p.name) e["origin"] = entry.origin;
+        params[p.name] = e;
+    }
+    for (const auto& a : d.model->angles) {
+        for (const auto& entry : d.point.entries())
+            if (entry.name == a.name) params[a.name] = json{{"exact", exact_string(entry.value)}, {"value", ex_to<numeric>(entry.value.evalf()).to_double()}, {"origin", "given"}};
+        json e;
+        const ex v = ex(a.tan_symbol).subs(d.point.substitutions());
+        e["exact"] = exact_string(v);
+        const ex nv = ex(a.tan_symbol).subs(d.point.numeric_substitutions()).evalf();
+        if (is_a<numeric>(nv)) e["value"] = ex_to<numeric>(nv).to_double();
+        params[a.tan_symbol.get_name()] = e;
+    }
+    j["parameters"] = params;
+    j["ring"] = d.ring;
+    json series = json::object();
+    for (const auto& name : d.series_names) series[name] = series_json(d, d.series.at(name));
+    j["series"] = series;
+    j["mean_velocity"] = exact_list(d, d.mean_velocity, numeric_point);
+    j["omega_inv"] = exact_list(d, d.omega_inv, numeric_point);
+    j["forcing_amplitude"] = exact_list(d, d.forcing_amplitude, numeric_point);
+    j["eta_of_r0"] = exact_list(d, d.eta_of_r0, numeric_point);
+    json first;
+    first["rho_omega"] = exact_string(d.rho);
+    first["phi_omega"] = exact_string(d.phi);
+    if (numeric_point && !d.rho.is_zero()) {
+        first["rho_omega_value"] = d.value(d.rho);
+        first["phi_omega_value"] = d.value(d.phi);
+    }
+    j["first_order_forcing"] = first;
+    return j;
+}
+
+}  // namespace bristlebot

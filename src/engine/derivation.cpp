@@ -1,0 +1,242 @@
+#include "engine/derivation.h"
+
+#include "engine/derived_quantities.h"
+#include "engine/perturbation_engine.h"
+#include "series/rings.h"
+
+#include <chrono>
+#include <sstream>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+
+namespace {
+
+template <class Ring>
+HarmonicList harmonics(const Ring& ring, const TrigPoly<Ring>& p) {
+    HarmonicList out;
+    const auto i = ring.constant(I);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (Ring::is_zero(p[k])) continue;
+        if (k == 0) {
+            out.push_back({0, Ring::to_ex(Ring::real_part_times2(p[0]) * ring.rational(1, 2)), 0});
+        } else {
+            // X_k = (cos_k - i sin_k)/2
+            out.push_back({static_cast<int>(k), Ring::to_ex(Ring::real_part_times2(p[k])),
+                           Ring::to_ex(Ring::real_part_times2(i * p[k]))});
+        }
+    }
+    return out;
+}
+
+template <class Ring>
+void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
+    const Model& m = *d.model;
+    const std::size_t K = static_cast<std::size_t>(d.order);
+    for (std::size_t f = 0; f < m.functions.size(); ++f) {
+        d.series_names.push_back(m.functions[f].name);
+        auto& list = d.series[m.functions[f].name];
+        for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.function(f, j)));
+    }
+    for (const auto& o : m.outputs) {
+        d.series_names.push_back(o.name);
+        auto& list = d.series[o.name];
+        for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.output(o.name, j)));
+    }
+}
+
+// The forcing's first-harmonic amplitude r0 = (2/scale)|X_1(small)| and the
+// reversion small(r0). |X_1|^2 = small^2 (p_0 + p_1 small + ...), so
+// r0 = R small sqrt(1 + u(small)), R = (2/scale) sqrt(p_0).
+template <class Ring>
+void collect_forcing(const PerturbationEngine<Ring>& engine, Derivation& d) {
+    const Model& m = *d.model;
+    if (!m.forcing) return;
+    const Ring& ring = engine.ring();
+    const std::size_t K = static_cast<std::size_t>(d.order);
+    std::vector<typename Ring::Elem> X;  // X_1 of the forcing at orders 1..K, shifted to start at 0
+    for (std::size_t j = 1; j <= K; ++j) {
+        const int fi = m.function_index(*m.forcing);
+        X.push_back(fi >= 0 ? engine.function(static_cast<std::size_t>(fi), j)[1] : engine.output(*m.forcing, j)[1]);
+    }
+    if (X.empty() || Ring::is_zero(X[0])) return;
+    Coefficients<Ring> P(X.size(), Ring::zero());
+    for (std::size_t a = 0; a < X.size(); ++a)
+        for (std::size_t b = 0; a + b < X.size(); ++b) P[a + b] = P[a + b] + X[a] * Ring::conj(X[b]);
+    const auto inv_p0 = ring.constant(1 / Ring::to_ex(P[0]));
+    Coefficients<Ring> u(P.size(), Ring::zero());
+    for (std::size_t i = 1; i < P.size(); ++i) u[i] = P[i] * inv_p0;
+    const Coefficients<Ring> s = sqrt_one_plus(ring, u);
+    const ex p0 = Ring::to_ex(Ring::real_part_times2(P[0]) * ring.rational(1, 2));
+    const ex R = 2 * sqrt(p0) / m.forcing_scale.subs(d.point.substitutions());
+    d.forcing_amplitude.assign(K + 1, 0);
+    for (std::size_t j = 1; j <= K; ++j) d.forcing_amplitude[j] = R * Ring::to_ex(s[j - 1]);
+    d.rho = R;
+    // First-order forcing a cos + b sin = A sin(tau - phi): b = A cos phi, a = -A sin phi.
+    const ex a = Ring::to_ex(Ring::real_part_times2(X[0]));
+    const ex b = Ring::to_ex(Ring::real_part_times2(ring.constant(I) * X[0]));
+    d.phi = atan2(-a, b);
+    // z = small*s(small) = r0/R, inverted: small = sum e_j z^j.
+    Coefficients<Ring> g(K + 1, Ring::zero());
+    for (std::size_t j = 1; j <= K; ++j) g[j] = s[j - 1];
+    const Coefficients<Ring> e = revert_series(ring, g);
+    d.eta_of_r0.assign(K + 1, 0);
+    for (std::size_t j = 1; j <= K; ++j) d.eta_of_r0[j] = Ring::to_ex(e[j]) * pow(R, -static_cast<int>(j));
+}
+
+template <class Ring>
+void collect_operators(const PerturbationEngine<Ring>& engine, Derivation& d) {
+    const Model& m = *d.model;
+    const HarmonicOperator& op = engine.harmonic_operator();
+    for (int k = 0; k <= d.order; ++k) {
+        matrix L = op.matrix(k);
+        d.operators[k] = ex_to<matrix>(L.subs(d.point.substitutions()));
+        const OperatorLayout layout = op.layout(k);
+        if (layout.tuned_outputs.empty()) continue;
+        // Response of the unknowns to a unit tuned harmonic with the tuning
+        // rows dropped: -L_uu^{-1} L_un (complex); the paper's Theta_k acts
+        // on (n^c, n^s) as [[Re g, Im g], [-Im g, Re g]] for X = (c - i s)/2.
+        const unsigned nu = static_cast<unsigned>(m.equations.size());
+        matrix Luu(nu, nu), Lun(nu, 1);
+        for (unsigned r = 0; r < nu; ++r) {
+            for (unsigned c = 0; c < nu; ++c) Luu(r, c) = L(r, c);
+            Lun(r, 0) = L(r, nu);
+        }
+        const matrix g = Luu.inverse().mul(Lun).mul_scalar(-1);
+        const ex g0 = normal(g(0, 0).subs(d.point.substitutions()));
+        const ex re = normal(g0.real_part()), im = normal(g0.imag_part());
+        d.tuning_response[k] = matrix(2, 2, lst{re, im, -im, re});
+    }
+}
+
+template <class Ring>
+void run(const Ring& ring, Derivation& d) {
+    ExpressionGraph graph(*d.model);
+    PerturbationEngine<Ring> engine(graph, ring);
+    engine.solve_to(static_cast<std::size_t>(d.order));
+    collect_series(engine, d);
+    collect_forcing(engine, d);
+    collect_operators(engine, d);
+    const Model& m = *d.model;
+    if (m.velocity) {
+        const int v = m.function_index(*m.velocity);
+        for (int j = 0; j <= d.order; ++j) {
+            const auto& p = engine.function(static_cast<std::size_t>(v), static_cast<std::size_t>(j));
+            d.mean_velocity.push_back(Ring::to_ex(Ring::real_part_times2(p[0]) * ring.rational(1, 2)));
+        }
+    }
+}
+
+// Velocity numerators/denominators with the model's relation substituted,
+// from a symbolic run in which the reversal parameter is free.
+std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
+                                                     const realsymbol& x) {
+    const Reversal& r = *m.reversal;
+    exmap values = d.point.substitutions();
+    values.erase(p);
+    values[x] = r.elimination.subs(values);
+    const bool reuse = d.ring == "symbolic" && !d.point.substitutions().count(p) && !d.point.substitutions().count(x);
+    std::vector<std::pair<ex, ex>> out;
+    if (reuse) {
+        for (const ex& v : d.mean_velocity) {
+            const ex nd = numer_denom(v);  // already canonical: cheap
+            out.emplace_back(expand(nd.op(0).subs(values)), expand(nd.op(1).subs(values)));
+        }
+        return out;
+    }
+    SymbolicRing ring(values);
+    ExpressionGraph graph(m);
+    PerturbationEngine<SymbolicRing> engine(graph, ring);
+    engine.solve_to(static_cast<std::size_t>(d.order));
+    const int v = m.function_index(*m.velocity);
+    for (int j = 0; j <= d.order; ++j) {
+        const RationalFunction mean =
+            engine.function(static_cast<std::size_t>(v), static_cast<std::size_t>(j))[0].real_part().canonical();
+        out.emplace_back(mean.numerator(), expand(mean.denominator()));
+    }
+    return out;
+}
+
+bool rational_point(const Model& m, const ParameterPoint& pt) {
+    for (const auto& p : m.parameters) {
+        const ex v = ex(p.symbol).subs(pt.substitutions());
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_rational()) {
+            // omega = sqrt(xi/lambda) may be irrational while omega^2 is rational.
+            if (!is_a<numeric>(normal(pow(v, 2))) ) return false;
+        }
+    }
+    for (const auto& a : m.angles) {
+        const ex v = ex(a.tan_symbol).subs(pt.substitutions());
+        if (!is_a<numeric>(v)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    Derivation d;
+    d.model = model;
+    d.point = point;
+    d.order = options.order;
+    const exmap& values = point.substitutions();
+    RingKind kind = options.ring;
+    if (kind == RingKind::Automatic) kind = rational_point(*model, point) ? RingKind::Exact : RingKind::Symbolic;
+    switch (kind) {
+        case RingKind::Exact:
+            d.ring = "exact";
+            try {
+                run(ExactRing(values), d);
+            } catch (const std::runtime_error& e) {
+                if (std::string(e.what()).find("rational") == std::string::npos) throw;
+                d = Derivation{model, point, options.order};
+                d.ring = "symbolic";
+                run(SymbolicRing(values), d);
+            }
+            break;
+        case RingKind::Symbolic:
+        case RingKind::Automatic:
+            d.ring = "symbolic";
+            run(SymbolicRing(values), d);
+            break;
+        case RingKind::Double:
+            d.ring = "complex<double>";
+            run(ComplexDoubleRing(point.numeric_substitutions()), d);
+            break;
+        case RingKind::Float:
+            d.ring = "cln-float(" + std::to_string(options.digits) + ")";
+            run(FloatRing(point.numeric_substitutions(), options.digits), d);
+            break;
+    }
+    if (options.reversal && model->reversal && model->velocity && kind != RingKind::Double && kind != RingKind::Float) {
+        const Reversal& r = *model->reversal;
+        const realsymbol* p = model->parameter_symbol(r.parameter);
+        const realsymbol* x = model->parameter_symbol(r.eliminated);
+        if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+    }
+    d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return d;
+}
+
+namespace {
+ex lookup(const Derivation& d, const std::string& name, int j, int k, bool sine) {
+    auto it = d.series.find(name);
+    if (it == d.series.end() || j < 0 || j >= static_cast<int>(it->second.size())) return 0;
+    for (const Harmonic& h : it->second[static_cast<std::size_t>(j)])
+        if (h.k == k) return sine ? h.sin : h.cos;
+    return 0;
+}
+}  // namespace
+
+ex Derivation::cos_coefficient(const std::string& name, int j, int k) const { return lookup(*this, name, j, k, false); }
+ex Derivation::sin_coefficient(const std::string& name, int j, int k) const { return lookup(*this, name, j, k, true); }
+
+double Derivation::value(const ex& e) const {
+    const ex v = e.subs(point.numeric_substitutions()).evalf();
+    if (!is_a<numeric>(v)) throw std::runtime_error("expression is not numeric at this point");
+    return ex_to<numeric>(v).real().to_double();
+}
+
+}  // namespace bristlebot

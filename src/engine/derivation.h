@@ -1,0 +1,65 @@
+// Derivation: the exact result of running the engine on a model to order
+// K at a parameter point: every coefficient of every series as a GiNaC
+// expression in canonical form, plus the derived quantities (mean
+// velocity, forcing amplitude and its reversion, reversal frequency).
+// This is what the JSON, LaTeX and C++ emitters read.
+#pragma once
+
+#include "model/model.h"
+#include "model/parameter_point.h"
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bristlebot {
+
+// x(tau) = sum_k (cos_k cos k tau + sin_k sin k tau); zero harmonics omitted.
+struct Harmonic {
+    int k;
+    GiNaC::ex cos, sin;
+};
+using HarmonicList = std::vector<Harmonic>;
+
+enum class RingKind { Automatic, Symbolic, Exact, Double, Float };
+
+struct DerivationOptions {
+    int order = 4;
+    RingKind ring = RingKind::Automatic;
+    unsigned digits = 50;          // Float ring precision
+    bool reversal = true;          // derive omega_inv
+};
+
+struct Derivation {
+    std::shared_ptr<const Model> model;
+    ParameterPoint point;
+    int order = 0;
+    std::string ring;  // which coefficient ring ran
+    // Function and output name -> per order j = 0..K.
+    std::vector<std::string> series_names;
+    std::map<std::string, std::vector<HarmonicList>> series;
+    std::vector<GiNaC::ex> mean_velocity;      // mean of velocity_j, j = 0..K
+    std::vector<GiNaC::ex> forcing_amplitude;  // r_j, j = 0..K
+    std::vector<GiNaC::ex> eta_of_r0;          // coefficient of r0^j in eta(r0)
+    std::vector<GiNaC::ex> omega_inv;          // coefficient of eta^p in the reversal value
+    bool omega_inv_exact = true;
+    GiNaC::ex rho = 0, phi = 0;                // first-order forcing = scale*rho*sin(tau - phi)
+    // L(k) for the harmonics used, and for tuned harmonics the response
+    // of the first unknown to the tuned ansatz (the paper's Theta_k).
+    std::map<int, GiNaC::matrix> operators;
+    std::map<int, GiNaC::matrix> tuning_response;
+    double seconds = 0;
+
+    // Coefficient lookup: "theta", order j, harmonic k -> cos/sin (0 if absent).
+    GiNaC::ex cos_coefficient(const std::string& name, int j, int k) const;
+    GiNaC::ex sin_coefficient(const std::string& name, int j, int k) const;
+    // Decimal value of an exact expression at the point (only if all numeric).
+    double value(const GiNaC::ex& e) const;
+};
+
+Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options);
+
+}  // namespace bristlebot

@@ -1,0 +1,69 @@
+#include "engine/derived_quantities.h"
+
+#include <stdexcept>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+
+namespace {
+// Taylor coefficients 0..P of the polynomial q in p about p = at.
+std::vector<ex> taylor(const ex& q, const symbol& p, const ex& at, std::size_t P) {
+    std::vector<ex> c;
+    ex d = q;
+    numeric factorial = 1;
+    for (std::size_t i = 0; i <= P; ++i) {
+        if (i > 0) {
+            d = d.diff(p);
+            factorial *= numeric(static_cast<long>(i));
+        }
+        c.push_back(expand(d.subs(p == at)) / factorial);
+    }
+    return c;
+}
+}  // namespace
+
+std::vector<ex> reversal_series(const std::vector<std::pair<ex, ex>>& velocity, const symbol& p, const ex& at) {
+    std::size_t L = 0;
+    while (L < velocity.size() && velocity[L].first.is_zero()) ++L;
+    if (L == velocity.size()) return {};
+    const std::size_t P = velocity.size() - 1 - L;
+    // T[i][q]: Taylor coefficient q of v_{L+i} about p = at.
+    std::vector<std::vector<ex>> T;
+    for (std::size_t i = 0; i <= P; ++i) {
+        const std::size_t Q = std::max<std::size_t>(P, 1);  // the root's slope is always needed
+        const auto num = taylor(velocity[L + i].first, p, at, Q);
+        const auto den = taylor(velocity[L + i].second, p, at, Q);
+        if (den[0].is_zero()) throw std::runtime_error("velocity is singular at the reversal point");
+        std::vector<ex> quotient;
+        for (std::size_t q = 0; q <= Q; ++q) {
+            ex acc = num[q];
+            for (std::size_t l = 1; l <= q; ++l) acc -= den[l] * quotient[q - l];
+            quotient.push_back(normal(acc / den[0]));
+        }
+        T.push_back(quotient);
+    }
+    if (!T[0][0].is_zero()) throw std::runtime_error("the leading velocity term does not vanish at the reversal point");
+    if (T[0][1].is_zero()) throw std::runtime_error("the leading velocity term has a double root at the reversal point");
+    const symbol h("h");
+    std::vector<ex> delta{at};
+    for (std::size_t order = 1; order <= P; ++order) {
+        ex D = 0;
+        for (std::size_t q = 1; q < order; ++q) D += delta[q] * pow(h, static_cast<int>(q));
+        ex G = 0;
+        for (std::size_t i = 0; i <= order; ++i) {
+            ex inner = 0;
+            ex Dq = 1;
+            for (std::size_t q = 0; q <= order; ++q) {
+                if (q > 0) Dq = expand(Dq * D);
+                inner += T[i][q] * Dq;
+            }
+            G += pow(h, static_cast<int>(i)) * inner;
+        }
+        const ex known = expand(G).coeff(h, static_cast<int>(order));
+        delta.push_back(normal(-known / T[0][1]));
+    }
+    return delta;
+}
+
+}  // namespace bristlebot

@@ -1,0 +1,64 @@
+#include "series/denominator_basis.h"
+
+#include <stdexcept>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+
+std::size_t DenominatorBasis::index_of(const ex& p, bool& negated) {
+    negated = false;
+    auto it = lookup_.find(p);
+    if (it != lookup_.end()) return it->second;
+    const ex minus_p = expand(-p);
+    it = lookup_.find(minus_p);
+    if (it != lookup_.end()) {
+        negated = true;
+        return it->second;
+    }
+    factors_.push_back(p);
+    lookup_.emplace(p, factors_.size() - 1);
+    return factors_.size() - 1;
+}
+
+const ex& DenominatorBasis::power(std::size_t i, unsigned e) {
+    auto key = std::make_pair(i, e);
+    auto it = powers_.find(key);
+    if (it != powers_.end()) return it->second;
+    ex value = e == 0 ? ex(1) : e == 1 ? factors_[i] : expand(this->power(i, e - 1) * factors_[i]);
+    return powers_.emplace(key, value).first->second;
+}
+
+ex DenominatorBasis::factorize(const ex& p, std::vector<unsigned>& exponents) {
+    ex unit = 1;
+    const ex f = GiNaC::factor(expand(p));
+    const ex terms = is_a<mul>(f) ? f : ex(lst{f});
+    auto take = [&](const ex& term) {
+        ex base = term;
+        long e = 1;
+        if (is_a<GiNaC::power>(term) && is_a<numeric>(term.op(1))) {
+            base = term.op(0);
+            const numeric n = ex_to<numeric>(term.op(1));
+            if (!n.is_pos_integer()) throw std::runtime_error("non-integer power in a denominator");
+            e = n.to_long();
+        }
+        if (is_a<numeric>(base)) {
+            unit *= pow(base, e);
+            return;
+        }
+        bool negated = false;
+        const std::size_t i = index_of(expand(base), negated);
+        if (negated && (e % 2 == 1)) unit = -unit;
+        if (exponents.size() < factors_.size()) exponents.resize(factors_.size(), 0);
+        exponents[i] += static_cast<unsigned>(e);
+    };
+    if (is_a<mul>(f)) {
+        for (const ex& term : f) take(term);
+    } else {
+        take(f);
+    }
+    (void)terms;
+    return unit;
+}
+
+}  // namespace bristlebot

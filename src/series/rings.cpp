@@ -1,0 +1,44 @@
+#include "series/rings.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace bristlebot {
+
+using namespace GiNaC;
+
+namespace {
+numeric numeric_value(const ex& e, const exmap& values, bool exact) {
+    ex v = e.subs(values);
+    if (exact) v = normal(v);
+    if (!exact || !is_a<numeric>(v)) v = v.evalf();
+    if (!is_a<numeric>(v))
+        throw std::runtime_error("a constant of the model does not evaluate to a number: " +
+                                 [&] { std::ostringstream s; s << v; return s.str(); }());
+    return ex_to<numeric>(v);
+}
+}  // namespace
+
+ExactRing::Elem ExactRing::constant(const ex& e) const {
+    const numeric v = numeric_value(e, values_, true);
+    if (!v.real().is_rational() || !v.imag().is_rational())
+        throw std::runtime_error("exact derivation needs rational parameter values");
+    return v.to_cl_N();
+}
+
+FloatRing::Elem FloatRing::constant(const ex& e) const {
+    const long saved = Digits;
+    Digits = digits_ + 10;
+    const numeric v = numeric_value(e, values_, false);
+    Digits = saved;
+    const cln::float_format_t ff = cln::float_format(digits_);
+    const cln::cl_N z = v.to_cl_N();
+    return cln::complex(cln::cl_float(cln::realpart(z), ff), cln::cl_float(cln::imagpart(z), ff));
+}
+
+ComplexDoubleRing::Elem ComplexDoubleRing::constant(const ex& e) const {
+    const numeric v = numeric_value(e, values_, false);
+    return Elem(v.real().to_double(), v.imag().to_double());
+}
+
+}  // namespace bristlebot

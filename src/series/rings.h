@@ -1,0 +1,126 @@
+// Coefficient rings for the perturbation engine. Each ring is a policy with
+//   Elem                          the element type (+, -, * as operators),
+//   zero(), is_zero, conj,        static element operations,
+//   times_ik_power(x, k, m)       x * (i k)^m, the Fourier image of d^m/dtau^m,
+//   constant(ex)                  a constant expression of the parameters,
+//   to_ex(x)                      back to an exact GiNaC expression.
+// The engine, TrigPoly and the harmonic solver are generic over this
+// concept, so the same derivation runs symbolically, exactly at a rational
+// point, in double precision or with CLN floats of any precision.
+#pragma once
+
+#include "series/rational_function.h"
+
+#include <cln/complex.h>
+#include <cln/float.h>
+#include <cln/real.h>
+#include <ginac/ginac.h>
+
+#include <complex>
+#include <memory>
+
+namespace bristlebot {
+
+// Exact rational functions of the symbolic parameters (those left free);
+// parameters given a value are substituted.
+class SymbolicRing {
+public:
+    using Elem = RationalFunction;
+    explicit SymbolicRing(GiNaC::exmap values = {})
+        : values_(std::move(values)), basis_(std::make_shared<DenominatorBasis>()) {}
+
+    static Elem zero() { return Elem(); }
+    static bool is_zero(const Elem& x) { return x.is_zero(); }
+    static Elem conj(const Elem& x) { return x.conj(); }
+    static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
+    static Elem times_ik_power(const Elem& x, long k, int m) {
+        return x.times(GiNaC::pow(GiNaC::I * k, m));
+    }
+    Elem constant(const GiNaC::ex& e) const {
+        return RationalFunction::from_ex(e.subs(values_), *basis_);
+    }
+    Elem rational(long p, long q) const { return RationalFunction(GiNaC::numeric(p, q), {}, basis_.get()); }
+    static GiNaC::ex to_ex(const Elem& x) { return x.canonical().to_ex(); }
+    static constexpr bool exact = true;
+    DenominatorBasis& basis() const { return *basis_; }
+    const GiNaC::exmap& values() const { return values_; }
+
+private:
+    GiNaC::exmap values_;
+    std::shared_ptr<DenominatorBasis> basis_;
+};
+
+// Exact complex rationals: every parameter has a rational value.
+class ExactRing {
+public:
+    using Elem = cln::cl_N;
+    explicit ExactRing(GiNaC::exmap values) : values_(std::move(values)) {}
+
+    static Elem zero() { return 0; }
+    static bool is_zero(const Elem& x) { return cln::zerop(x); }
+    static Elem conj(const Elem& x) { return cln::conjugate(x); }
+    static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
+    static Elem times_ik_power(const Elem& x, long k, int m) {
+        return x * cln::expt(cln::complex(0, k), m);
+    }
+    Elem constant(const GiNaC::ex& e) const;
+    Elem rational(long p, long q) const { return cln::cl_RA(p) / cln::cl_RA(q); }
+    static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x); }
+    static constexpr bool exact = true;
+    const GiNaC::exmap& values() const { return values_; }
+
+private:
+    GiNaC::exmap values_;
+};
+
+// CLN floating point of a chosen number of decimal digits.
+class FloatRing {
+public:
+    using Elem = cln::cl_N;
+    FloatRing(GiNaC::exmap values, unsigned digits) : values_(std::move(values)), digits_(digits) {}
+
+    static Elem zero() { return 0; }
+    static bool is_zero(const Elem& x) { return cln::zerop(x); }
+    static Elem conj(const Elem& x) { return cln::conjugate(x); }
+    static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
+    static Elem times_ik_power(const Elem& x, long k, int m) {
+        return x * cln::expt(cln::complex(0, k), m);
+    }
+    Elem constant(const GiNaC::ex& e) const;
+    Elem rational(long p, long q) const { return cln::cl_float(cln::cl_RA(p) / cln::cl_RA(q), cln::float_format(digits_)); }
+    static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x); }
+    static constexpr bool exact = false;
+    unsigned digits() const { return digits_; }
+    const GiNaC::exmap& values() const { return values_; }
+
+private:
+    GiNaC::exmap values_;
+    unsigned digits_;
+};
+
+// IEEE double complex numbers.
+class ComplexDoubleRing {
+public:
+    using Elem = std::complex<double>;
+    explicit ComplexDoubleRing(GiNaC::exmap values) : values_(std::move(values)) {}
+
+    static Elem zero() { return 0.0; }
+    static bool is_zero(const Elem& x) { return x.real() == 0.0 && x.imag() == 0.0; }
+    static Elem conj(const Elem& x) { return std::conj(x); }
+    static Elem real_part_times2(const Elem& x) { return 2.0 * x.real(); }
+    static Elem times_ik_power(const Elem& x, long k, int m) {
+        Elem f = 1.0;
+        for (int i = 0; i < m; ++i) f *= Elem(0.0, static_cast<double>(k));
+        return x * f;
+    }
+    Elem constant(const GiNaC::ex& e) const;
+    Elem rational(long p, long q) const { return static_cast<double>(p) / static_cast<double>(q); }
+    static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x.real()) + GiNaC::I * GiNaC::numeric(x.imag()); }
+    static constexpr bool exact = false;
+    const GiNaC::exmap& values() const { return values_; }
+
+private:
+    GiNaC::exmap values_;
+};
+
+}  // namespace bristlebot
