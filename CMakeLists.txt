@@ -33,10 +33,10 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
-#add_executable(bristlebot src/cli/main.cpp src/cli/derive_command.cpp)
-#target_link_libraries(bristlebot PRIVATE bristlebot_engine CLI11::CLI11)
+add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp)
+target_link_libraries(bristlebot PRIVATE bristlebot_engine CLI11::CLI11)
 
-#install(TARGETS bristlebot RUNTIME DESTINATION bin)
+install(TARGETS bristlebot RUNTIME DESTINATION bin)
 install(FILES derivations/bristlebot.model DESTINATION share/bristlebot/derivations)
 
 enable_testing()

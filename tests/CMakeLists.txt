@@ -1,2 +1,7 @@
-add_executable(scratch ${PROJECT_SOURCE_DIR}/src/cli/scratch_main.cpp)
-target_link_libraries(scratch PRIVATE bristlebot_engine)
+# Exact algebraic checks of the engine (tests/check), the command line
+# (tests/cli), and the benchmarks (tests/bench, target `benchmark`).
+add_executable(check_paper check/check_paper.cpp)
+target_link_libraries(check_paper PRIVATE bristlebot_engine)
+foreach(case zero_order first_order second_order mean_velocity tuning_matrix forcing_first_order reversal self_check_symbolic)
+  add_test(NAME paper.${case} COMMAND check_paper ${case})
+endforeach()

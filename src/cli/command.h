@@ -1,0 +1,26 @@
+// Sub-commands of the bristlebot program. Each registers its options on a
+// CLI11 sub-app and returns a runner; errors are reported by main as one
+// line with exit status 2 (UsageError, EngineError, NumericFailure, ...).
+#pragma once
+
+#include "engine/derivation.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace bristlebot::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_derive_command(CLI::App& app);
+
+// Shared helpers.
+std::shared_ptr<const Model> load_model(const std::string& path_or_name);
+int parse_order(const std::string& text);
+// Writes text to path atomically (temporary file + rename); "-" is stdout.
+void write_output(const std::string& path, const std::string& text, bool force);
+
+}  // namespace bristlebot::cli

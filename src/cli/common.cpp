@@ -1,0 +1,70 @@
+#include "cli/command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+
+namespace bristlebot::cli {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const Model> load_model(const std::string& path_or_name) {
+    fs::path p(path_or_name);
+    if (!fs::exists(p)) {
+        // A bare name: look in $BRISTLEBOT_DERIVATIONS, the source tree, the install tree.
+        std::vector<fs::path> dirs;
+        if (const char* env = std::getenv("BRISTLEBOT_DERIVATIONS")) dirs.emplace_back(env);
+        dirs.emplace_back(BRISTLEBOT_DERIVATIONS_DIR);
+        dirs.emplace_back(BRISTLEBOT_INSTALLED_DERIVATIONS_DIR);
+        for (const auto& d : dirs) {
+            const fs::path candidate = d / (path_or_name + ".model");
+            if (fs::exists(candidate)) {
+                p = candidate;
+                break;
+            }
+        }
+    }
+    if (!fs::exists(p)) throw UsageError("model '" + path_or_name + "' not found (a path or a name under derivations/)");
+    return std::make_shared<const Model>(Model::from_file(p.string()));
+}
+
+int parse_order(const std::string& text) {
+    static const std::regex integer(R"(\d{1,4})");
+    if (!std::regex_match(text, integer))
+        throw UsageError("--order must be a non-negative integer (got '" + text + "')");
+    return std::stoi(text);
+}
+
+void write_output(const std::string& path, const std::string& text, bool force) {
+    if (path == "-") {
+        std::cout << text;
+        std::cout.flush();
+        return;
+    }
+    const fs::path target(path);
+    if (fs::exists(target) && !force) throw UsageError("output file " + path + " exists (use --force to overwrite)");
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    if (!fs::is_directory(dir)) throw UsageError("cannot write " + path + ": directory " + dir.string() + " does not exist");
+    const fs::path tmp = dir / ("." + target.filename().string() + ".tmp");
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out) throw UsageError("cannot write " + path + ": permission denied or invalid path");
+        out << text;
+        if (!out) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw UsageError("cannot write " + path);
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw UsageError("cannot write " + path + ": " + ec.message());
+    }
+}
+
+}  // namespace bristlebot::cli

@@ -1,0 +1,124 @@
+// bristlebot derive: run the engine and print a summary or the JSON document.
+#include "check/residual_check.h"
+#include "cli/command.h"
+#include "emit/json_writer.h"
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace bristlebot::cli {
+
+namespace {
+
+struct DeriveOptions {
+    std::string order = "4";
+    std::string at;
+    std::string json;
+    std::string model = "bristlebot";
+    bool numeric = false;
+    unsigned digits = 0;
+    bool check = false;
+    bool force = false;
+    bool no_reversal = false;
+};
+
+// An exact expression for a terminal: itself if short, else its size.
+std::string brief(const GiNaC::ex& e) {
+    const std::string s = exact_string(e);
+    if (s.size() <= 90) return s;
+    const GiNaC::ex nd = GiNaC::numer_denom(e);
+    const auto terms = [](const GiNaC::ex& x) { return GiNaC::is_a<GiNaC::add>(x) ? x.nops() : std::size_t(1); };
+    std::ostringstream out;
+    out << "<" << terms(nd.op(0)) << "-term numerator, " << s.size() << " characters>";
+    return out.str();
+}
+
+void print_summary(const Derivation& d, const ResidualReport* check, std::ostream& out) {
+    const Model& m = *d.model;
+    const std::string eta = m.small.get_name();
+    out << "model      " << m.name << ": " << m.title << "\n";
+    out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", "
+        << std::fixed << std::setprecision(3) << d.seconds << " s)\n";
+    out << "parameters ";
+    bool first = true;
+    for (const auto& p : m.parameters) {
+        out << (first ? "" : ", ") << p.name << " = " << exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions()));
+        first = false;
+    }
+    for (const auto& a : m.angles) out << ", " << a.tan_symbol.get_name() << " = "
+                                       << exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions()));
+    out << "\n";
+    const bool values = d.point.all_numeric();
+    auto show = [&](const std::string& label, const GiNaC::ex& e) {
+        out << "  " << std::left << std::setw(22) << label << brief(e);
+        if (values) out << "  = " << std::setprecision(12) << std::defaultfloat << d.value(e);
+        out << "\n";
+    };
+    if (m.velocity) {
+        out << "mean velocity (mean of " << *m.velocity << "_j; j = 2 is the paper's w*):\n";
+        for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
+            if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
+    }
+    if (!d.omega_inv.empty() && m.reversal) {
+        out << "reversal   " << m.reversal->parameter << "_inv = sum " << eta << "^p delta_p (with "
+            << m.reversal->eliminated << " = " << exact_string(m.reversal->elimination) << "):\n";
+        for (std::size_t p = 0; p < d.omega_inv.size(); ++p)
+            if (!d.omega_inv[p].is_zero()) show("delta_" + std::to_string(p), d.omega_inv[p]);
+    }
+    if (m.forcing && !d.rho.is_zero()) {
+        out << "forcing    first harmonic of " << *m.forcing << " = " << exact_string(m.forcing_scale) << " * r0, r0 = sum r_j "
+            << eta << "^j:\n";
+        for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
+            if (!d.forcing_amplitude[j].is_zero()) show("r_" + std::to_string(j), d.forcing_amplitude[j]);
+        show("phi_omega", d.phi);
+    }
+    if (check) {
+        out << "self-check " << (check->ok ? "passed" : "FAILED") << ": series substituted into the full equations, residual "
+            << (check->ok ? "vanishes exactly" : check->failure) << " through order " << d.order << " ("
+            << check->checked_orders << " equation-orders)\n";
+    }
+}
+
+}  // namespace
+
+Runner add_derive_command(CLI::App& app) {
+    auto o = std::make_shared<DeriveOptions>();
+    app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->default_str("4");
+    app.add_option("--at", o->at,
+                   "Parameter values NAME=VALUE,... (xi, lambda, omega, c, alpha [radians], tan_alpha); exact rationals "
+                   "(3/2) or decimals. Left-out parameters stay symbolic; with --at, xi = lambda*omega^2 unless given, "
+                   "and omega = sqrt(xi/lambda) if only xi and lambda are given.");
+    app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
+    app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
+    app.add_flag("--numeric", o->numeric, "Floating-point coefficients (complex double, or CLN floats with --digits)");
+    app.add_option("--digits", o->digits, "Decimal digits of the CLN floating-point ring (with --numeric)");
+    app.add_flag("--check", o->check, "Also run the independent residual self-check");
+    app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency series");
+    app.add_flag("--force", o->force, "Overwrite an existing --json file");
+    return [o]() {
+        auto model = load_model(o->model);
+        DerivationOptions opts;
+        opts.order = parse_order(o->order);
+        opts.reversal = !o->no_reversal;
+        const ParameterPoint point = ParameterPoint::parse(o->at, *model);
+        if (o->numeric) {
+            if (!point.all_numeric()) throw UsageError("--numeric needs a value for every parameter (--at)");
+            opts.ring = o->digits > 0 ? RingKind::Float : RingKind::Double;
+            opts.digits = o->digits;
+        } else if (o->digits > 0) {
+            throw UsageError("--digits needs --numeric");
+        }
+        const Derivation d = derive(model, point, opts);
+        ResidualReport report;
+        if (o->check) report = check_residual(d);
+        if (!o->json.empty()) {
+            write_output(o->json, to_json(d).dump(1) + "\n", o->force);
+            if (o->json == "-") return (o->check && !report.ok) ? 1 : 0;
+        }
+        print_summary(d, o->check ? &report : nullptr, o->json.empty() ? std::cout : std::cerr);
+        return (o->check && !report.ok) ? 1 : 0;
+    };
+}
+
+}  // namespace bristlebot::cli

@@ -1,0 +1,45 @@
+// bristlebot: derive, export and verify perturbation series of the
+// bristle-bot model (and of other models written as .model files).
+#include "cli/command.h"
+#include "engine/perturbation_engine.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+
+int main(int argc, char** argv) {
+    using namespace bristlebot;
+    CLI::App app{"bristlebot: a symbolic-numeric perturbation engine for the bristle-bot of Cicconofri & DeSimone.\n"
+                 "Derives the periodic solution as a power series in the forcing amplitude eta by harmonic balance,\n"
+                 "exports it, and verifies it against direct numerical integration.",
+                 "bristlebot"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "bristlebot 0.1.0");
+    std::map<CLI::App*, cli::Runner> runners;
+    auto add = [&](const char* name, const char* help, cli::Runner (*make)(CLI::App&)) {
+        CLI::App* sub = app.add_subcommand(name, help);
+        runners[sub] = make(*sub);
+    };
+    add("derive", "Expand the model to order K and print or write the series (JSON).", cli::add_derive_command);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "bristlebot: error: " << e.what() << " (see bristlebot --help)\n";
+        return 2;
+    }
+    try {
+        for (auto& [sub, run] : runners)
+            if (sub->parsed()) return run();
+    } catch (const std::exception& e) {
+        std::cerr << "bristlebot: error: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
