@@ -25,7 +25,10 @@ add_library(bristlebot_engine STATIC
   src/engine/derivation.cpp
   src/engine/derived_quantities.cpp
   src/check/residual_check.cpp
+  src/emit/canonical_print.cpp
   src/emit/json_writer.cpp
+  src/emit/latex_document.cpp
+  src/emit/cpp_code.cpp
 )
 target_include_directories(bristlebot_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bristlebot_engine PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
@@ -33,7 +36,7 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
-add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp)
+add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp)
 target_link_libraries(bristlebot PRIVATE bristlebot_engine CLI11::CLI11)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)

@@ -5,3 +5,11 @@ target_link_libraries(check_paper PRIVATE bristlebot_engine)
 foreach(case zero_order first_order second_order mean_velocity tuning_matrix forcing_first_order reversal self_check_symbolic)
   add_test(NAME paper.${case} COMMAND check_paper ${case})
 endforeach()
+
+add_executable(check_residual check/check_residual.cpp)
+target_link_libraries(check_residual PRIVATE bristlebot_engine)
+foreach(case residual_point_a residual_point_b exact_values rings_agree parity reversion)
+  add_test(NAME engine.${case} COMMAND check_residual ${case})
+endforeach()
+
+add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)

@@ -16,6 +16,7 @@ namespace bristlebot::cli {
 using Runner = std::function<int()>;
 
 Runner add_derive_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
 
 // Shared helpers.
 std::shared_ptr<const Model> load_model(const std::string& path_or_name);

@@ -1,5 +1,7 @@
 #include "emit/json_writer.h"
 
+#include "emit/canonical_print.h"
+
 #include <sstream>
 
 namespace bristlebot {
@@ -7,11 +9,7 @@ namespace bristlebot {
 using namespace GiNaC;
 using json = nlohmann::ordered_json;
 
-std::string exact_string(const ex& e) {
-    std::ostringstream s;
-    s << dflt << e;
-    return s.str();
-}
+std::string exact_string(const ex& e) { return canonical_string(e); }
 
 namespace {
 

@@ -112,7 +112,7 @@ public:
             m_.forcing = g[1];
             m_.forcing_scale = parse(g[2]);
         } else if (std::regex_match(s, g, reversal_re)) {
-            m_.reversal = Reversal{g[1], parse(g[2]), g[3], parse(g[4])};
+            m_.reversal = Reversal{g[1], parse(g[2]), g[3], parse(g[4]), g[4]};
         } else {
             throw std::runtime_error("cannot read statement: " + s);
         }

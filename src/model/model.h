@@ -55,6 +55,7 @@ struct Reversal {
     GiNaC::ex at;               // its leading-order value
     std::string eliminated;     // parameter replaced by ...
     GiNaC::ex elimination;      // ... this expression
+    std::string elimination_text;  // as written in the model file
 };
 
 class Model {

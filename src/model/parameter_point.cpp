@@ -101,7 +101,7 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
             if (!given.count(r.eliminated)) {
                 const ex value = r.elimination.subs(pt.exact_);
                 pt.exact_[*x] = value;
-                pt.entries_.push_back({r.eliminated, value, "derived: " + r.eliminated + " = " + str(r.elimination)});
+                pt.entries_.push_back({r.eliminated, value, "derived: " + r.eliminated + " = " + r.elimination_text});
             } else if (!given.count(r.parameter)) {
                 const int n = r.elimination.degree(*p);
                 const ex a = normal(r.elimination / pow(*p, n));
@@ -109,7 +109,7 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
                 if (n > 0 && !a.has(*p) && is_a<numeric>(rest)) {
                     const ex value = pow(pt.exact_[*x] / rest, numeric(1, n));
                     pt.exact_[*p] = value;
-                    pt.entries_.push_back({r.parameter, value, "derived from " + r.eliminated + " = " + str(r.elimination)});
+                    pt.entries_.push_back({r.parameter, value, "derived from " + r.eliminated + " = " + r.elimination_text});
                 }
             }
         }

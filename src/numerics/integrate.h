@@ -51,8 +51,11 @@ class IntegrationBudget {
     ++attempts_;
     if (accepted) ++accepted_;
     if (attempts_ > opt_.max_steps) return "step budget exceeded (" + std::to_string(opt_.max_steps) + " steps)";
-    if ((attempts_ & 255u) == 0 && elapsed_seconds() > opt_.max_wall_seconds)
-      return "wall-time budget exceeded (" + std::to_string(opt_.max_wall_seconds) + " s)";
+    if ((attempts_ & 255u) == 0 && elapsed_seconds() > opt_.max_wall_seconds) {
+      std::ostringstream os;
+      os << "wall-time budget exceeded (" << opt_.max_wall_seconds << " s)";
+      return os.str();
+    }
     return {};
   }
 
@@ -67,7 +70,7 @@ template <class System>
 [[noreturn]] void integration_failure(const System& sys, const std::string& cause, double t, double dt) {
   std::ostringstream os;
   os.precision(10);
-  os << "NumericFailure: " << cause << " at t=" << t << " (dt=" << dt << ") in the " << sys.describe();
+  os << cause << " at t=" << t << " (dt=" << dt << ") in the " << sys.describe();
   throw NumericFailure(os.str());
 }
 

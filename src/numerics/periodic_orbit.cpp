@@ -64,11 +64,14 @@ class Shooter {
       return false;
     }
     res = max_abs_diff(s, q);
-    for (int k = 0; k < opt_.max_newton_iterations && res > opt_.residual_tol; ++k) {
+    // Newton converges quadratically, so iterating on to 1% of the tolerance
+    // costs at most one extra step and keeps the result clear of the threshold.
+    const double target = 1e-2 * opt_.residual_tol;
+    for (int k = 0; k < opt_.max_newton_iterations && res > target; ++k) {
       Vec r;
       for (std::size_t i = 0; i < N; ++i) r(int(i)) = s[i] - q[i];
       const Vec delta = (Phi - Mat::Identity()).partialPivLu().solve(-r);
-      if (!delta.allFinite()) return false;  // multiplier at 1: Newton cannot proceed
+      if (!delta.allFinite()) break;  // multiplier at 1: Newton cannot proceed
       // Backtracking: a full step that leaves the domain (contact lost, NaN) or
       // does not reduce the residual is halved a few times, then we give up.
       bool improved = false;
@@ -85,9 +88,9 @@ class Shooter {
         } catch (const NumericFailure&) {
           resn = std::numeric_limits<double>::infinity();
         }
-        improved = resn < res || resn <= opt_.residual_tol;
+        improved = resn < res || resn <= target;
       }
-      if (!improved) return false;
+      if (!improved) break;  // rounding floor reached, or Newton is lost
       q = qn;
       s = sn;
       Phi = Phin;
@@ -99,7 +102,7 @@ class Shooter {
   [[noreturn]] void give_up(const std::string& why, double res, int iters, int periods) const {
     std::ostringstream os;
     os.precision(6);
-    os << "NumericFailure: no periodic orbit found (" << why << "; residual " << res << " > tol "
+    os << "no periodic orbit found (" << why << "; residual " << res << " > tol "
        << opt_.residual_tol << " after " << iters << " Newton steps and " << periods
        << " transient periods) in the " << sys_.describe();
     throw NumericFailure(os.str());
@@ -148,9 +151,11 @@ PeriodicOrbit<System::dim> find_periodic_orbit(const System& sys, const typename
                         out.transient_periods);
       }
       ++out.transient_periods;
+      const double prev = tres;
       tres = max_abs_diff(xn, x);
       x = xn;
-      if (tres <= opt.residual_tol) {
+      // Decay on to 1% of the tolerance, unless rounding stalls it below tol.
+      if (tres <= 1e-2 * opt.residual_tol || (tres <= opt.residual_tol && tres >= prev)) {
         // The transient alone has converged; only the monodromy is missing.
         q = x;
         State s;

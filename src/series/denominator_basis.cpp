@@ -6,16 +6,31 @@ namespace bristlebot {
 
 using namespace GiNaC;
 
-std::size_t DenominatorBasis::index_of(const ex& p, bool& negated) {
+namespace {
+// +1 or -1: the sign that makes p positive at a fixed generic point.
+// GiNaC's factor() returns a factor or its negative at random (it uses
+// random evaluation points), so the basis fixes the sign itself: the
+// output must be byte-identical from run to run.
+int canonical_sign(const ex& p) {
+    std::map<std::string, ex> by_name;
+    for (const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
+        if (is_a<symbol>(*it)) by_name.emplace(ex_to<symbol>(*it).get_name(), *it);
+    exmap point;
+    static const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47};
+    std::size_t i = 0;
+    for (const auto& [name, s] : by_name) point[s] = numeric(primes[i % 15], 7 + static_cast<int>(i)), ++i;
+    const ex v = p.subs(point).real_part();
+    return is_a<numeric>(v) && ex_to<numeric>(v).is_negative() ? -1 : 1;
+}
+}  // namespace
+
+std::size_t DenominatorBasis::index_of(const ex& p_in, bool& negated) {
     negated = false;
+    const ex p = canonical_sign(p_in) < 0 ? expand(-p_in) : p_in;
+    const bool flipped = !p.is_equal(p_in);
+    negated = flipped;
     auto it = lookup_.find(p);
     if (it != lookup_.end()) return it->second;
-    const ex minus_p = expand(-p);
-    it = lookup_.find(minus_p);
-    if (it != lookup_.end()) {
-        negated = true;
-        return it->second;
-    }
     factors_.push_back(p);
     lookup_.emplace(p, factors_.size() - 1);
     return factors_.size() - 1;

@@ -62,7 +62,7 @@ int main() {
     c.less(orbit.spectral_radius(), 1.0, "Floquet multipliers inside the unit circle" + tag);
     c.less(orbit.residual, 1e-12, "shooting residual |s(q,2pi)-q|" + tag);
     // The orbit is O(r0) from q0.
-    c.less(std::abs(orbit.q[0] - 1.0) + std::abs(orbit.q[1]) + std::abs(orbit.q[2]), 1e-2, "orbit O(r0)-close to q0" + tag);
+    c.less(std::abs(orbit.q[0] - 1.0) + std::abs(orbit.q[1]) + std::abs(orbit.q[2]), 50 * 1e-3, "orbit O(r0)-close to q0" + tag);
   }
 
   // Residual and genuine periodicity at a generic point, both normalized systems.

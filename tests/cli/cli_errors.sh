@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Bad input gets one clear error line on stderr and exit status 2, never a
+# crash or an uncaught exception; --help works for the program and each
+# sub-command; the same command twice gives byte-identical JSON.
+set -u
+bin="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0; passes=0
+pass() { echo "PASS: $1"; passes=$((passes + 1)); }
+fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+
+expect_error() {  # description, expected stderr fragment, args...
+  local what="$1" fragment="$2"; shift 2
+  "$bin" "$@" >"$work/out" 2>"$work/err"
+  local rc=$?
+  local lines; lines=$(wc -l <"$work/err")
+  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -q -- "$fragment" "$work/err"; then
+    pass "$what: exit 2, one line: $(cat "$work/err")"
+  else
+    fail "$what: rc=$rc, $lines stderr lines: $(head -3 "$work/err")"
+  fi
+}
+
+expect_error "unknown parameter" "unknown parameter 'mu'" derive --order 2 --at mu=1
+expect_error "alpha >= pi/2" "alpha must lie in (0, pi/2)" derive --order 2 --at alpha=1.6
+expect_error "alpha <= 0" "alpha must lie in (0, pi/2)" derive --order 2 --at alpha=0
+expect_error "lambda <= 0" "lambda must be > 0" derive --order 2 --at lambda=-1
+expect_error "xi <= 0" "xi must be > 0" derive --order 2 --at xi=0
+expect_error "omega <= 0" "omega must be > 0" derive --order 2 --at omega=-1/2
+expect_error "negative order" "--order must be a non-negative integer" derive --order -1
+expect_error "non-integer order" "--order must be a non-negative integer" derive --order 2.5
+expect_error "malformed number" "malformed number for xi" derive --order 2 --at xi=2..5
+expect_error "zero denominator" "zero denominator" derive --order 2 --at xi=1/0
+expect_error "malformed --at" "expected NAME=VALUE" derive --order 2 --at xi
+expect_error "unknown option" "error" derive --order 2 --frobnicate
+expect_error "unknown sub-command" "error" frobnicate
+expect_error "existing output" "exists" derive --order 1 --json "$work" 
+expect_error "unwritable output" "cannot write" derive --order 1 --json /nonexistent-dir/x.json
+
+for cmd in "" derive; do
+  if "$bin" $cmd --help >"$work/help" 2>&1 && grep -q -- "--help" "$work/help"; then pass "bristlebot $cmd --help"; else fail "bristlebot $cmd --help"; fi
+done
+
+"$bin" derive --order 4 --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3 --json "$work/a.json" 2>/dev/null
+"$bin" derive --order 4 --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3 --json "$work/b.json" 2>/dev/null
+if [ -s "$work/a.json" ] && cmp -s "$work/a.json" "$work/b.json"; then pass "same command twice gives byte-identical JSON (point)"; else fail "JSON differs between runs (point)"; fi
+"$bin" derive --order 3 --json "$work/c.json" 2>/dev/null
+"$bin" derive --order 3 --json "$work/d.json" 2>/dev/null
+if [ -s "$work/c.json" ] && cmp -s "$work/c.json" "$work/d.json"; then pass "same command twice gives byte-identical JSON (symbolic)"; else fail "JSON differs between runs (symbolic)"; fi
+# The JSON carries the documented keys and omega = 2 derived from xi/lambda.
+if python3 - "$work/a.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = ["order", "parameters", "series", "mean_velocity", "omega_inv", "forcing_amplitude", "eta_of_r0"]
+assert all(k in d for k in keys), keys
+assert d["order"] == 4 and d["parameters"]["omega"]["exact"] == "2"
+assert set(d["series"]) >= {"theta", "w", "n", "f"} and len(d["series"]["theta"]) == 5
+assert d["mean_velocity"][2]["exact"] == "-3/13" and abs(d["mean_velocity"][2]["value"] + 3/13) < 1e-16
+assert d["omega_inv"][0]["exact"] == "1"
+PY
+then pass "JSON layout: documented keys, omega = sqrt(xi/lambda) = 2, mean_velocity[2] = -3/13"; else fail "JSON layout"; fi
+
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
