@@ -13,3 +13,9 @@ foreach(case residual_point_a residual_point_b exact_values rings_agree parity r
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
+
+# `cmake --build build --target benchmark` runs the engine benchmark (tests/bench).
+add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
+target_link_libraries(bench_engine PRIVATE bristlebot_engine)
+add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_TERMINAL
+  COMMENT "Engine benchmark (see docs/benchmarks.md)")
