@@ -53,7 +53,7 @@ int main() {
     const Eigen::Vector3cd eig = Eigen::EigenSolver<Eigen::Matrix3d>(paper::DG0(pt.xi, pt.lambda, pt.alpha, pt.omega), false).eigenvalues();
     double worst = 0;
     for (int i = 0; i < 3; ++i) {
-      const std::complex<double> expected = std::exp(2.0 * M_PI * eig(i));
+      const std::complex<double> expected = std::exp(kTwoPi * eig(i));
       double best = 1e300;
       for (int j = 0; j < 3; ++j) best = std::min(best, std::abs(orbit.floquet_multipliers(j) - expected));
       worst = std::max(worst, best);
@@ -73,15 +73,22 @@ int main() {
     c.less(o.residual, 1e-12, "forced: shooting residual < 1e-12");
     c.check(o.transient_periods == 0 && o.newton_iterations <= 8, "forced: Newton alone converges in <= 8 steps",
             "newton=" + std::to_string(o.newton_iterations) + ", transient=" + std::to_string(o.transient_periods));
-    const auto s = flow(sys, o.q, 0.0, 2 * M_PI);
+    const auto s = flow(sys, o.q, 0.0, kTwoPi);
     c.less(std::max({std::abs(s[0] - o.q[0]), std::abs(s[1] - o.q[1]), std::abs(s[2] - o.q[2])}), 1e-11,
            "forced: independent re-integration closes to 1e-11");
-    const auto s2 = flow(sys, o.q, 0.0, 40 * M_PI);
+    const auto s2 = flow(sys, o.q, 0.0, 20 * kTwoPi);
     c.less(std::max({std::abs(s2[0] - o.q[0]), std::abs(s2[1] - o.q[1]), std::abs(s2[2] - o.q[2])}), 1e-11,
            "forced: still closed after 20 periods (stable orbit)");
-    c.check(o.samples.size() == 256 && std::abs(o.t[1] - 2 * M_PI / 256) < 1e-15, "forced: 256 uniform samples",
+    c.check(o.samples.size() == 256 && std::abs(o.t[1] - kTwoPi / 256) < 1e-15, "forced: 256 uniform samples",
             "n=" + std::to_string(o.samples.size()));
     c.less(o.spectral_radius(), 1.0, "forced: orbit is asymptotically stable (|mu|<1)");
+    // Trapezoid on the periodic grid is spectrally accurate: 32 samples already
+    // reproduce the 256-sample means to rounding.
+    ShootingOptions coarse;
+    coarse.samples = 32;
+    const auto oc = find_periodic_orbit(sys, forced_rest_state(p), coarse);
+    c.less(std::max({std::abs(oc.mean[0] - o.mean[0]), std::abs(oc.mean[1] - o.mean[1]), std::abs(oc.mean[2] - o.mean[2])}),
+           1e-13, "forced: period means from 32 and 256 samples agree (spectral trapezoid)");
 
     // Fallback: with Newton disabled the transient alone must reach the same orbit.
     ShootingOptions no_newton;
@@ -105,7 +112,7 @@ int main() {
     const auto o = find_periodic_orbit(sys, {1.0, 0.0});
     c.less(o.residual, 1e-12, "n-given: shooting residual < 1e-12");
     c.less(o.spectral_radius(), 1.0, "n-given: orbit is asymptotically stable (|mu|<1)");
-    const auto s = flow(sys, o.q, 0.0, 2 * M_PI);
+    const auto s = flow(sys, o.q, 0.0, kTwoPi);
     c.less(std::max(std::abs(s[0] - o.q[0]), std::abs(s[1] - o.q[1])), 1e-11, "n-given: re-integration closes to 1e-11");
   }
 
@@ -137,7 +144,7 @@ int main() {
     IntegrationOptions u;
     u.initial_step_fraction = 0.9;
     u.min_step_fraction = 0.5;
-    const std::string mu = failure_message([&] { flow(sys, forced_rest_state(p), 0.0, 2 * M_PI, u); });
+    const std::string mu = failure_message([&] { flow(sys, forced_rest_state(p), 0.0, kTwoPi, u); });
     c.check(contains(mu, "step-size underflow") && contains(mu, "forced system"), "step-size underflow reported", mu);
   }
   {
