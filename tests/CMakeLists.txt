@@ -20,3 +20,4 @@ target_link_libraries(bench_engine PRIVATE bristlebot_engine)
 add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_TERMINAL
   COMMENT "Engine benchmark (see docs/benchmarks.md)")
 add_subdirectory(numerics)
+add_subdirectory(emit)

@@ -75,7 +75,7 @@ double width_of(const std::string& s) {
     return total;
 }
 
-const double kLineWidth = 400;  // points; \textwidth is about 480pt
+const double kLineWidth = 460;  // estimate units; the estimate is conservative (\textwidth is about 480pt)
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
     for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);

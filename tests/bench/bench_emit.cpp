@@ -27,6 +27,13 @@ double median(std::vector<double> v) {
 double rate(int repeats, long n, const std::function<double(long)>& body) {
     std::vector<double> r;
     volatile double sink = 0;
+    // Calibrate n so one repeat takes about 0.2 s.
+    for (long m = 16;; m *= 4) {
+        const auto t0 = clock_type::now();
+        sink = sink + body(m);
+        const double s = std::chrono::duration<double>(clock_type::now() - t0).count();
+        if (s > 0.02 || m > n) { n = std::max<long>(16, static_cast<long>(m * 0.2 / std::max(s, 1e-9))); break; }
+    }
     for (int i = 0; i < repeats; ++i) {
         const auto t0 = clock_type::now();
         sink = sink + body(n);
