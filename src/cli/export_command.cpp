@@ -2,6 +2,7 @@
 #include "cli/command.h"
 #include "emit/cpp_code.h"
 #include "emit/latex_document.h"
+#include "emit/paper_errata.h"
 
 #include <filesystem>
 #include <iostream>
@@ -69,7 +70,7 @@ Runner add_export_command(CLI::App& app) {
             std::cerr << "wrote " << header.string() << " and " << source.string() << "\n";
         }
         if (!o->latex.empty()) {
-            write_output(o->latex, latex_document(d), o->force);
+            write_output(o->latex, latex_document(d, paper_errata(*d.model)), o->force);
             if (o->latex != "-") std::cerr << "wrote " << o->latex << "\n";
         }
         return 0;
