@@ -46,6 +46,51 @@ public:
         }
     }
 
+    // Adds to coefficient j (j >= 1) of every node the change caused by the
+    // order-j function increments `delta`. Order j of a product a*b involves
+    // the order-j coefficients of a and b only through a_j b_0 + a_0 b_j, and
+    // of sin/cos(s) only through s_j cos(s)_0 (sin(s)_0 = 0), so the
+    // correction costs one product with an order-0 coefficient per node
+    // instead of a second full evaluation.
+    void correct(std::size_t j, const FunctionSeries& delta) {
+        const auto& nodes = graph_.nodes();
+        std::vector<Poly> d(nodes.size());
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const GraphNode& n = nodes[i];
+            Poly& r = d[i];
+            switch (n.op) {
+                case NodeOp::Constant:
+                case NodeOp::Small:
+                case NodeOp::Harmonic:
+                case NodeOp::Cos:
+                    break;
+                case NodeOp::Function: {
+                    const auto& f = delta[static_cast<std::size_t>(n.function)];
+                    if (j < f.size()) r = f[j].derivative(n.derivative);
+                    break;
+                }
+                case NodeOp::Add:
+                    for (int a : n.args) r += d[static_cast<std::size_t>(a)];
+                    break;
+                case NodeOp::Scale:
+                    r = d[static_cast<std::size_t>(n.args[0])].scaled(constants_[i]);
+                    break;
+                case NodeOp::Mul:
+                    r.add_product(d[static_cast<std::size_t>(n.args[0])], arg(n.args[1], 0));
+                    r.add_product(arg(n.args[0], 0), d[static_cast<std::size_t>(n.args[1])]);
+                    break;
+                case NodeOp::Sin:
+                    r.add_product(d[static_cast<std::size_t>(n.args[0])], arg(n.partner, 0));
+                    break;
+            }
+            r.trim();
+            if (!r.empty()) {
+                coefficients_[i][j] += r;
+                coefficients_[i][j].trim();
+            }
+        }
+    }
+
     const Poly& coefficient(int node, std::size_t j) const {
         return coefficients_[static_cast<std::size_t>(node)][j];
     }

@@ -89,6 +89,9 @@ private:
 
     void solve_order(std::size_t j) {
         const std::size_t count = harmonic_count(j);
+        // The order-j increments of every function: the graph's coefficients
+        // at order j change only linearly in them (see GraphEvaluator::correct).
+        typename GraphEvaluator<Ring>::FunctionSeries delta(functions_.size(), std::vector<Poly>(j + 1));
         for (std::size_t k = 0; k < count; ++k) {
             const int kk = static_cast<int>(k);
             const OperatorLayout layout = operator_.layout(kk);
@@ -104,12 +107,15 @@ private:
                 for (std::size_t r = 0; r < rhs.size(); ++r)
                     if (!Ring::is_zero(rhs[r]) && !Ring::is_zero(s.numerator[c][r])) x = x - s.numerator[c][r] * rhs[r];
                 if (Ring::is_zero(x)) continue;
-                Elem& slot = functions_[static_cast<std::size_t>(layout.columns[c])][j].at(k);
-                slot = slot + x * s.inverse_denominator;
+                const std::size_t f = static_cast<std::size_t>(layout.columns[c]);
+                const Elem value = x * s.inverse_denominator;
+                functions_[f][j].at(k) = functions_[f][j][k] + value;
+                delta[f][j].at(k) = value;
             }
         }
         for (auto& f : functions_) f[j].trim();
-        evaluator_.evaluate(j, functions_);
+        for (auto& f : delta) f[j].trim();
+        evaluator_.correct(j, delta);
     }
 
     void check_order(std::size_t j) const {
