@@ -20,6 +20,7 @@ add_library(bristlebot_engine STATIC
   src/series/denominator_basis.cpp
   src/series/rational_function.cpp
   src/series/rings.cpp
+  src/series/scaled_gaussian.cpp
   src/engine/expression_graph.cpp
   src/solve/harmonic_operator.cpp
   src/engine/derivation.cpp
@@ -37,8 +38,12 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
-add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp)
-target_link_libraries(bristlebot PRIVATE bristlebot_engine CLI11::CLI11)
+add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp)
+target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics CLI11::CLI11)
+
+# Series vs integration (bristlebot verify); bristlebot_numerics is defined in tests/numerics.
+add_library(bristlebot_verify STATIC src/verify/convergence.cpp)
+target_link_libraries(bristlebot_verify PUBLIC bristlebot_engine bristlebot_numerics)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
 install(FILES derivations/bristlebot.model DESTINATION share/bristlebot/derivations)

@@ -21,3 +21,4 @@ add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_
   COMMENT "Engine benchmark (see docs/benchmarks.md)")
 add_subdirectory(numerics)
 add_subdirectory(emit)
+add_subdirectory(verify)

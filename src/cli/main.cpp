@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     };
     add("derive", "Expand the model to order K and print or write the series (JSON).", cli::add_derive_command);
     add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).", cli::add_export_command);
+    add("verify", "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet multipliers.", cli::add_verify_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

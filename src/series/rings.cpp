@@ -23,7 +23,7 @@ ExactRing::Elem ExactRing::constant(const ex& e) const {
     const numeric v = numeric_value(e, values_, true);
     if (!v.real().is_rational() || !v.imag().is_rational())
         throw std::runtime_error("exact derivation needs rational parameter values");
-    return v.to_cl_N();
+    return Elem::from_number(v.to_cl_N(), *basis_);
 }
 
 FloatRing::Elem FloatRing::constant(const ex& e) const {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "series/rational_function.h"
+#include "series/scaled_gaussian.h"
 
 #include <cln/complex.h>
 #include <cln/float.h>
@@ -50,27 +51,27 @@ private:
     std::shared_ptr<DenominatorBasis> basis_;
 };
 
-// Exact complex rationals: every parameter has a rational value.
+// Exact complex rationals: every parameter has a rational value. Elements
+// are ScaledGaussian (gcd-free); see scaled_gaussian.h.
 class ExactRing {
 public:
-    using Elem = cln::cl_N;
-    explicit ExactRing(GiNaC::exmap values) : values_(std::move(values)) {}
+    using Elem = ScaledGaussian;
+    explicit ExactRing(GiNaC::exmap values) : values_(std::move(values)), basis_(std::make_shared<IntegerBasis>()) {}
 
-    static Elem zero() { return 0; }
-    static bool is_zero(const Elem& x) { return cln::zerop(x); }
-    static Elem conj(const Elem& x) { return cln::conjugate(x); }
-    static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
-    static Elem times_ik_power(const Elem& x, long k, int m) {
-        return x * cln::expt(cln::complex(0, k), m);
-    }
+    static Elem zero() { return Elem(); }
+    static bool is_zero(const Elem& x) { return x.is_zero(); }
+    static Elem conj(const Elem& x) { return x.conj(); }
+    static Elem real_part_times2(const Elem& x) { return x.real_part_times2(); }
+    static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
     Elem constant(const GiNaC::ex& e) const;
-    Elem rational(long p, long q) const { return cln::cl_RA(p) / cln::cl_RA(q); }
-    static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x); }
+    Elem rational(long p, long q) const { return Elem::from_number(cln::cl_RA(p) / cln::cl_RA(q), *basis_); }
+    static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x.to_number()); }
     static constexpr bool exact = true;
     const GiNaC::exmap& values() const { return values_; }
 
 private:
     GiNaC::exmap values_;
+    std::shared_ptr<IntegerBasis> basis_;
 };
 
 // CLN floating point of a chosen number of decimal digits.
