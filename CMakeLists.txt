@@ -20,6 +20,7 @@ add_library(bristlebot_engine STATIC
   src/series/denominator_basis.cpp
   src/series/rational_function.cpp
   src/series/rings.cpp
+  src/series/sparse_polynomial.cpp
   src/series/scaled_gaussian.cpp
   src/engine/expression_graph.cpp
   src/solve/harmonic_operator.cpp

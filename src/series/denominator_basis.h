@@ -6,6 +6,8 @@
 // product of basis powers: adding and multiplying never needs a gcd.
 #pragma once
 
+#include "series/sparse_polynomial.h"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -27,6 +29,9 @@ public:
 
     // factor(i)^e, expanded, cached.
     const GiNaC::ex& power(std::size_t i, unsigned e);
+    // The same as a SparsePolynomial over variables().
+    const SparsePolynomial& sparse_power(std::size_t i, unsigned e);
+    VariableSet& variables() { return variables_; }
 
     // Splits a polynomial into a numeric unit and basis powers:
     // p = unit * prod factor(i)^exponent[i]. Used for constants only.
@@ -36,6 +41,8 @@ private:
     std::vector<GiNaC::ex> factors_;
     std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> lookup_;
     std::map<std::pair<std::size_t, unsigned>, GiNaC::ex> powers_;
+    std::map<std::pair<std::size_t, unsigned>, SparsePolynomial> sparse_powers_;
+    VariableSet variables_;
 };
 
 }  // namespace bristlebot

@@ -35,12 +35,12 @@ public:
     static Elem conj(const Elem& x) { return x.conj(); }
     static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
-        return x.times(GiNaC::pow(GiNaC::I * k, m));
+        return x.times(cln::expt(cln::complex(0, k), m));
     }
     Elem constant(const GiNaC::ex& e) const {
         return RationalFunction::from_ex(e.subs(values_), *basis_);
     }
-    Elem rational(long p, long q) const { return RationalFunction(GiNaC::numeric(p, q), {}, basis_.get()); }
+    Elem rational(long p, long q) const { return RationalFunction(cln::cl_RA(p) / cln::cl_RA(q), basis_.get()); }
     static GiNaC::ex to_ex(const Elem& x) { return x.canonical().to_ex(); }
     static constexpr bool exact = true;
     DenominatorBasis& basis() const { return *basis_; }

@@ -396,7 +396,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
     j["slack"] = 0.3;
     if (!r.ngiven.empty()) {
         auto& s = j["ngiven"];
-        s["predicted_order"] = r.ngiven_predicted;
+        s["predicted_order"] = int(r.ngiven_predicted);
         s["tolerance_vs_100x_difference"] = r.ngiven_tolerance_check;
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.ngiven)
@@ -406,7 +406,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
     }
     if (!r.forced.empty()) {
         auto& s = j["forced"];
-        s["predicted_order"] = r.forced_predicted;
+        s["predicted_order"] = int(r.forced_predicted);
         s["tolerance_vs_100x_difference"] = r.forced_tolerance_check;
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.forced)
@@ -418,7 +418,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         auto& s = j["reversal"];
         s["series_order"] = r.reversal_order;
         s["delta"] = r.delta;
-        s["predicted_order"] = r.reversal_predicted;
+        s["predicted_order"] = int(r.reversal_predicted);
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.reversal)
             s["rows"].push_back({{"eta", x.eta}, {"omega_numeric", x.omega_numeric}, {"omega_series", x.omega_series},
