@@ -8,7 +8,7 @@ endforeach()
 
 add_executable(check_residual check/check_residual.cpp)
 target_link_libraries(check_residual PRIVATE bristlebot_engine)
-foreach(case residual_point_a residual_point_b exact_values rings_agree parity reversion)
+foreach(case residual_point_a residual_point_b exact_values rings_agree parity reversion numeric_rings)
   add_test(NAME engine.${case} COMMAND check_residual ${case})
 endforeach()
 

@@ -8,6 +8,10 @@
 
 #include "check/residual_check.h"
 
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
 using namespace GiNaC;
 using namespace check;
 
@@ -94,6 +98,45 @@ void reversion() {
     verify_equal(d.forcing_amplitude[1], d.rho, "r_1 = rho_omega");
 }
 
+// The floating-point rings run the same engine code: at K = 8 they agree
+// with the exact rational derivation to 1e-12 (double) and 1e-45 (50 digits).
+void numeric_rings() {
+    const int K = 8;
+    const auto model = bristlebot_model();
+    const auto point = bristlebot::ParameterPoint::parse(kPointA, *model);
+    bristlebot::DerivationOptions o;
+    o.order = K;
+    o.reversal = false;
+    const auto exact = bristlebot::derive(model, point, o);
+    o.ring = bristlebot::RingKind::Double;
+    const auto dbl = bristlebot::derive(model, point, o);
+    o.ring = bristlebot::RingKind::Float;
+    o.digits = 50;
+    const auto hp = bristlebot::derive(model, point, o);
+    double worst_double = 0, worst_float_log10 = -1000;
+    for (const auto& name : exact.series_names)
+        for (int j = 0; j <= K; ++j)
+            for (int k = 0; k <= j; ++k)
+                for (bool sine : {false, true}) {
+                    const ex e = sine ? exact.sin_coefficient(name, j, k) : exact.cos_coefficient(name, j, k);
+                    const ex d = sine ? dbl.sin_coefficient(name, j, k) : dbl.cos_coefficient(name, j, k);
+                    const ex f = sine ? hp.sin_coefficient(name, j, k) : hp.cos_coefficient(name, j, k);
+                    const numeric scale = std::max(numeric(1), abs(ex_to<numeric>(e.evalf())));
+                    const double rd = ex_to<numeric>(abs((d - e).evalf()) / scale).to_double();
+                    worst_double = std::max(worst_double, rd);
+                    Digits = 80;
+                    const ex diff = abs((f - e).evalf()) / scale;
+                    Digits = 17;
+                    const numeric nd = ex_to<numeric>(diff.evalf());
+                    if (!nd.is_zero()) worst_float_log10 = std::max(worst_float_log10, ex_to<numeric>(log(nd).evalf()).to_double() / std::log(10.0));
+                }
+    std::ostringstream wd;
+    wd << std::scientific << std::setprecision(2) << worst_double;
+    verify(worst_double < 1e-12, "complex<double> ring agrees with the exact ring at K = 8 (worst relative " + wd.str() + ")");
+    verify(worst_float_log10 < -45, "50-digit CLN float ring agrees with the exact ring at K = 8 (worst relative 1e" +
+                                        std::to_string(static_cast<int>(worst_float_log10)) + ")");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,5 +146,6 @@ int main(int argc, char** argv) {
                 {"exact_values", exact_values},
                 {"rings_agree", rings_agree},
                 {"parity", parity},
-                {"reversion", reversion}});
+                {"reversion", reversion},
+                {"numeric_rings", numeric_rings}});
 }
