@@ -47,7 +47,7 @@ add_library(bristlebot_verify STATIC src/verify/convergence.cpp)
 target_link_libraries(bristlebot_verify PUBLIC bristlebot_engine bristlebot_numerics)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
-install(FILES derivations/bristlebot.model DESTINATION share/bristlebot/derivations)
+install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model DESTINATION share/bristlebot/derivations)
 
 enable_testing()
 add_subdirectory(tests)

@@ -93,7 +93,14 @@ ResidualReport check_residual(const Derivation& d) {
     ResidualReport report;
     auto check = [&](const ex& model_expr, const std::string& what, int min_harmonic) {
         if (!report.ok) return;
-        const ex s = Truncated(m.small, K)(model_expr.subs(d.point.substitutions()).subs(series_of));
+        // Explicit forcing harmonics sin(k tau), cos(k tau) in terms of z as well.
+        exmap harmonics;
+        harmonics[sin(m.tau)] = (z - pow(z, -1)) / (2 * I);
+        harmonics[cos(m.tau)] = (z + pow(z, -1)) / 2;
+        harmonics[sin(wild(0) * m.tau)] = (pow(z, wild(0)) - pow(z, -wild(0))) / (2 * I);
+        harmonics[cos(wild(0) * m.tau)] = (pow(z, wild(0)) + pow(z, -wild(0))) / 2;
+        const ex e = model_expr.subs(harmonics, subs_options::algebraic).subs(d.point.substitutions()).subs(series_of);
+        const ex s = Truncated(m.small, K)(e);
         for (std::size_t j = 0; j <= K; ++j) {
             const ex c = expand(s.coeff(m.small, static_cast<int>(j)));
             ++report.checked_orders;
