@@ -1,0 +1,96 @@
+// The two routes through the engine describe the same robot (issue 7):
+// the tuned route (n an ansatz, tuned so the force is sinusoidal) and the
+// forced route (f = omega^2 r0 sin tau given, n unknown), with eps held
+// fixed (c' r0^2 = c eta^2). src/engine/route_correspondence.h writes the
+// forced route's series in eta; here they must equal the tuned route's
+// coefficient by coefficient, exactly.
+#include "check_util.h"
+
+#include "engine/route_correspondence.h"
+
+#include <chrono>
+
+using namespace GiNaC;
+using namespace check;
+using bristlebot::PowerSeries;
+using bristlebot::RouteCorrespondence;
+
+namespace {
+
+std::shared_ptr<const bristlebot::Model> forced_model() {
+    static auto m = std::make_shared<const bristlebot::Model>(
+        bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
+    return m;
+}
+
+bristlebot::Derivation derive_forced(int K, const std::string& at) {
+    bristlebot::DerivationOptions o;
+    o.order = K;
+    o.reversal = false;
+    return bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
+}
+
+// First order at which the series differ, or -1.
+int first_difference(const PowerSeries& a, const PowerSeries& b, std::string& detail) {
+    for (int j = 0; j <= std::min(a.order(), b.order()); ++j)
+        if (!same(a[j], b[j])) {
+            detail = "order " + std::to_string(j) + ": tuned " + bristlebot::exact_string(a[j]) + " vs forced " +
+                     bristlebot::exact_string(b[j]);
+            return j;
+        }
+    return -1;
+}
+
+void mean_velocity_agrees(int K, const std::string& at, const std::string& label) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto tuned = derive_at(K, at, false);
+    const auto forced = derive_forced(K, at);
+    const RouteCorrespondence map(tuned, forced);
+    std::string detail;
+    const int diff = first_difference(map.tuned_mean_velocity(), map.forced_mean_velocity(), detail);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    verify(diff < 0, "eps fixed, " + label + ": forced mean velocity in r0, composed with r0(eta) and c' = c eta^2/r0^2, "
+                     "equals the tuned series exactly through eta^" + std::to_string(K) + " (" +
+                     std::to_string(seconds).substr(0, 5) + " s)", detail);
+    // Not vacuous: mean(w_4) depends on c, and c' = c/Q differs from c, so
+    // the eps relation between the orderings is exercised.
+    if (K >= 4) {
+        const ex c = sym("c");
+        verify(!normal(map.tuned_mean_velocity()[4].diff(ex_to<symbol>(c))).is_zero() &&
+                   !same(map.ordering_parameter_forced()[0], c),
+               label + ": mean(w_4) depends on c and c'_0 = c/Q_0 != c");
+    }
+}
+
+void eps_fixed_symbolic() { mean_velocity_agrees(4, "", "all parameters symbolic"); }
+
+void eps_fixed_point() {
+    mean_velocity_agrees(8, "xi=2,lambda=1/2,tan_alpha=3/4", "xi=2, lambda=1/2, tan_alpha=3/4, c symbolic");
+    mean_velocity_agrees(8, "xi=1/3,lambda=5/2,omega=3/7,tan_alpha=2", "xi=1/3, lambda=5/2, omega=3/7, tan_alpha=2, c symbolic");
+}
+
+void time_shift(int K, const std::string& at, const std::string& label) {
+    const auto tuned = derive_at(K, at, false);
+    const auto forced = derive_forced(K, at);
+    const RouteCorrespondence map(tuned, forced);
+    for (const std::string name : {"theta", "w", "n"})
+        for (int k = 0; k <= K; ++k) {
+            std::string detail;
+            const int diff = first_difference(map.tuned_harmonic(name, k), map.forced_harmonic(name, k), detail);
+            verify(diff < 0, label + ": harmonic " + std::to_string(k) + " of " + name +
+                                 ": forced route at tau - Phi equals the tuned route through eta^" + std::to_string(K),
+                   detail);
+        }
+}
+
+void time_shift_symbolic() { time_shift(3, "", "all symbolic"); }
+void time_shift_point() { time_shift(6, "xi=2,lambda=1/2,tan_alpha=3/4", "xi=2, lambda=1/2, tan_alpha=3/4, c symbolic"); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return run(argc, argv, {{"eps_fixed_symbolic", eps_fixed_symbolic},
+                            {"eps_fixed_point", eps_fixed_point},
+                            {"time_shift_symbolic", time_shift_symbolic},
+                            {"time_shift_point", time_shift_point}});
+}
