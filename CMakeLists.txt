@@ -39,12 +39,25 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
-add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp)
-target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics CLI11::CLI11)
+add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp src/cli/sweep_command.cpp)
+target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical CLI11::CLI11)
 
 # Series vs integration (bristlebot verify); bristlebot_numerics is defined in tests/numerics.
 add_library(bristlebot_verify STATIC src/verify/convergence.cpp)
 target_link_libraries(bristlebot_verify PUBLIC bristlebot_engine bristlebot_numerics)
+
+# Physical robots (SI units), frequency sweeps, gnuplot figures (`bristlebot sweep`).
+find_package(Threads REQUIRED)
+add_library(bristlebot_physical STATIC
+  src/physical/robot.cpp
+  src/physical/robot_file.cpp
+  src/physical/physical_series.cpp
+  src/physical/progress_bar.cpp
+  src/physical/sweep.cpp
+  src/physical/sweep_plot.cpp
+  src/physical/gnuplot.cpp
+)
+target_link_libraries(bristlebot_physical PUBLIC bristlebot_engine bristlebot_numerics Threads::Threads)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
 install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model DESTINATION share/bristlebot/derivations)

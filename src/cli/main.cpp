@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     add("derive", "Expand the model to order K and print or write the series (JSON).", cli::add_derive_command);
     add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).", cli::add_export_command);
     add("verify", "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet multipliers.", cli::add_verify_command);
+    add("sweep", "A physical robot (SI units): mean speed against motor frequency from the series and, with --simulate, the dimensional model; CSV and plots.", cli::add_sweep_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

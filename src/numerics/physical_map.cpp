@@ -21,6 +21,20 @@ double forcing_r0(const PhysicalParams& p) {
   return p.m_e_e * p.Omega * p.Omega / (p.M * p.g * omega * omega);
 }
 
+PhysicalParams denormalize(const NormalizedParams& n, double r0, double M, double L, double g) {
+  const double s = std::sin(n.alpha), c = std::cos(n.alpha);
+  PhysicalParams p;
+  p.M = M;
+  p.L = L;
+  p.g = g;
+  p.alpha = n.alpha;
+  p.k = M * g * L * s / n.eps;
+  p.Omega = n.omega * std::sqrt(p.k / M) / (L * c);
+  p.mu = n.lambda * p.Omega / g;
+  p.m_e_e = r0 * M * M * g * L * L * c * c / p.k;
+  return p;
+}
+
 std::array<double, 3> to_normalized_state(const PhysicalParams& p, const std::array<double, 3>& x) {
   const double eps = normalize(p).eps;
   const double vscale = eps * p.L * std::cos(p.alpha) * p.Omega;

@@ -39,6 +39,14 @@ NormalizedParams normalize(const PhysicalParams& p);
 // r0 such that f(tau) = omega^2 r0 sin(tau).
 double forcing_r0(const PhysicalParams& p);
 
+// The inverse map. The normalized numbers (xi, lambda, omega, alpha, eps, r0)
+// carry 5 independent ones (xi = lambda omega^2 identically); with the three
+// reference scales M [kg], L [m], g [m/s^2] they determine the robot:
+//   k = M g L sin(a)/eps,  Omega = omega sqrt(k/M)/(L cos a),
+//   mu = lambda Omega/g,  m_e e = r0 M^2 g L^2 cos^2(a)/k.
+// xi is not used; callers check xi = lambda omega^2 if xi comes from outside.
+PhysicalParams denormalize(const NormalizedParams& n, double r0, double M, double L, double g);
+
 // State maps between (phi, phidot [1/s], v [m/s]) and (theta, y = dtheta/dtau, w).
 std::array<double, 3> to_normalized_state(const PhysicalParams& p, const std::array<double, 3>& phys);
 std::array<double, 3> to_physical_state(const PhysicalParams& p, const std::array<double, 3>& norm);

@@ -1,0 +1,101 @@
+#include "physical/physical_series.h"
+
+#include "model/parameter_point.h"
+#include "numerics/numeric_failure.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace bristlebot::physical {
+
+namespace {
+
+// Shortest decimal that reads back as the same double: the engine then sees
+// exactly the robot's value (decimals are parsed as exact rationals).
+std::string decimal(double v) {
+    char buf[40];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
+    return buf;
+}
+
+double min_over_period(const Derivation& d, const std::string& name, double s) {
+    const auto it = d.series.find(name);
+    if (it == d.series.end()) return std::numeric_limits<double>::quiet_NaN();
+    // Decimal harmonics of sum_j s^j x_j (k = 0: the constant, in cos).
+    std::vector<std::pair<int, std::pair<double, double>>> h;
+    for (std::size_t j = 0; j < it->second.size(); ++j) {
+        const double sj = std::pow(s, static_cast<double>(j));
+        for (const Harmonic& k : it->second[j]) h.push_back({k.k, {sj * d.value(k.cos), sj * d.value(k.sin)}});
+    }
+    constexpr int samples = 512;
+    double lo = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < samples; ++i) {
+        const double tau = 2 * M_PI * i / samples;
+        double x = 0;
+        for (const auto& [k, cs] : h) x += (k == 0 ? cs.first : cs.first * std::cos(k * tau) + cs.second * std::sin(k * tau));
+        lo = std::min(lo, x);
+    }
+    return lo;
+}
+
+}  // namespace
+
+double SeriesAtPoint::vbar(int K) const {
+    double sum = 0;
+    for (int j = 0; j <= K && j < static_cast<int>(mean_w.size()); ++j) sum += std::pow(r0, j) * mean_w[static_cast<std::size_t>(j)];
+    return velocity_scale * sum;
+}
+
+SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const Robot& robot, double Omega, int order) {
+    SeriesAtPoint s;
+    s.Omega = Omega;
+    const PhysicalParams p = robot_at(robot, Omega);
+    s.normalized = normalize(p);
+    s.r0 = forcing_r0(p);
+    s.c = s.normalized.eps / (s.r0 * s.r0);
+    s.velocity_scale = s.normalized.eps * p.L * std::cos(p.alpha) * Omega;
+    const std::string spec = "lambda=" + decimal(s.normalized.lambda) + ",omega=" + decimal(s.normalized.omega) +
+                             ",tan_alpha=" + decimal(std::tan(p.alpha)) + ",c=" + decimal(s.c);
+    const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
+    DerivationOptions opt;
+    opt.order = order;
+    opt.ring = RingKind::Double;
+    opt.reversal = false;
+    const Derivation d = derive(forced_model, point, opt);
+    for (const GiNaC::ex& m : d.mean_velocity) s.mean_w.push_back(d.value(m));
+    s.min_n = min_over_period(d, "n", s.r0);
+    // rho_omega: f's first harmonic is omega^2 rho eta at leading order; here it is omega^2 r0,
+    // and the forced n_1 has amplitude 1/rho (n = 1 + eta sin(...)).
+    const double n1c = d.value(d.cos_coefficient("n", 1, 1)), n1s = d.value(d.sin_coefficient("n", 1, 1));
+    s.eta_leading = s.r0 * std::hypot(n1c, n1s);
+    return s;
+}
+
+ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_model, const Robot& robot) {
+    ReversalPrediction r;
+    r.Omega_leading = unit_omega_frequency(robot);
+    r.r0 = robot_r0(robot);
+    r.eps = robot_eps(robot);
+    const double c = r.eps / (r.r0 * r.r0);
+    // omega symbolic, lambda at omega = 1: exact (symbolic-in-omega) run; order 6 gives delta_2, delta_4.
+    const std::string spec = "lambda=" + decimal(robot_lambda_at_unit_omega(robot)) +
+                             ",tan_alpha=" + decimal(std::tan(robot.alpha)) + ",c=" + decimal(c);
+    const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
+    DerivationOptions opt;
+    opt.order = 6;
+    const Derivation d = derive(forced_model, point, opt);
+    if (d.omega_inv.size() < 5) throw NumericFailure("the engine gave no reversal series through r0^4");
+    r.delta2 = d.value(d.omega_inv[2]);
+    r.delta4 = d.value(d.omega_inv[4]);
+    const double r2 = r.r0 * r.r0;
+    r.Omega_2 = r.Omega_leading * (1 + r2 * r.delta2);
+    r.Omega_4 = r.Omega_leading * (1 + r2 * r.delta2 + r2 * r2 * r.delta4);
+    return r;
+}
+
+}  // namespace bristlebot::physical

@@ -1,0 +1,166 @@
+#include "physical/sweep.h"
+
+#include "model/parameter_point.h"  // UsageError
+#include "numerics/numeric_failure.h"
+#include "numerics/periodic_orbit.h"
+#include "physical/progress_bar.h"
+
+#include <boost/math/tools/roots.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <sstream>
+#include <thread>
+
+namespace bristlebot::physical {
+
+namespace {
+
+void check_options(const SweepOptions& o) {
+    if (!std::isfinite(o.from_hz) || !(o.from_hz > 0)) throw UsageError("--from must be a positive frequency in Hz");
+    if (!std::isfinite(o.to_hz) || !(o.to_hz > o.from_hz))
+        throw UsageError("frequency range is empty or reversed: --to must be greater than --from");
+    if (o.points < 2) throw UsageError("--points must be at least 2");
+    if (o.order < 2) throw UsageError("--order must be at least 2 (the mean speed starts at r0^2)");
+}
+
+std::string fmt(double v, int digits = 12) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+void check_contact(const SeriesAtPoint& s, double f_hz, int order) {
+    if (!(s.min_n > 0))
+        throw UsageError("normal force n = N/(M g) reaches " + fmt(s.min_n, 4) + " <= 0 at f = " + fmt(f_hz, 6) +
+                         " Hz (series through r0^" + std::to_string(order) +
+                         "): the feet leave the ground, outside the model; lower m_e*e or the frequency range");
+}
+
+}  // namespace
+
+SimulatedPoint simulate(const Robot& robot, double Omega) {
+    const DimensionalSystem sys(robot_at(robot, Omega));
+    ShootingOptions opt;
+    opt.integration.max_wall_seconds = 20.0;
+    const auto orbit = find_periodic_orbit(sys, sys.rest_state(), opt);
+    SimulatedPoint p;
+    p.vbar = orbit.mean[2];
+    p.max_floquet = orbit.spectral_radius();
+    p.min_n = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < orbit.samples.size(); ++i) p.min_n = std::min(p.min_n, sys.normal_force(orbit.samples[i], orbit.t[i]));
+    return p;
+}
+
+double simulated_reversal(const Robot& robot, double lo, double hi) {
+    const auto v = [&](double Omega) { return simulate(robot, Omega).vbar; };
+    boost::uintmax_t iterations = 100;
+    const auto tol = [](double a, double b) { return std::abs(b - a) <= 1e-13 * std::abs(a); };
+    const auto bracket = boost::math::tools::toms748_solve(v, lo, hi, tol, iterations);
+    return 0.5 * (bracket.first + bracket.second);
+}
+
+SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot, const SweepOptions& options) {
+    check_options(options);
+    validate(robot);
+    const auto start = std::chrono::steady_clock::now();
+    SweepResult result;
+    result.robot = robot;
+    result.options = options;
+    const auto n = static_cast<std::size_t>(options.points);
+    result.rows.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        result.rows[i].f_hz = options.from_hz + (options.to_hz - options.from_hz) * static_cast<double>(i) / static_cast<double>(n - 1);
+
+    // Workers: simulations, by index.
+    std::atomic<std::size_t> next{0}, done{0};
+    std::atomic<bool> stop{false};
+    std::vector<std::exception_ptr> errors(n);
+    const auto worker = [&]() {
+        for (std::size_t i; !stop && (i = next++) < n;) {
+            try {
+                result.rows[i].sim = simulate(robot, 2 * M_PI * result.rows[i].f_hz);
+                result.rows[i].simulated = true;
+            } catch (...) {
+                errors[i] = std::current_exception();
+                stop = true;
+            }
+            ++done;
+        }
+    };
+    std::vector<std::thread> pool;
+    if (options.simulate) {
+        unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+        for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
+    }
+    ProgressBar bar(options.progress, options.simulate ? 2 * n + 1 : n + 1);
+    const auto report = [&](std::size_t series_done) { bar.update(series_done + done.load()); };
+    try {
+        // This thread: every GiNaC computation.
+        for (std::size_t i = 0; i < n && !stop; ++i) {
+            result.rows[i].series = series_at(forced_model, robot, 2 * M_PI * result.rows[i].f_hz, options.order);
+            check_contact(result.rows[i].series, result.rows[i].f_hz, options.order);
+            report(i + 1);
+        }
+        if (!stop) result.reversal = predict_reversal(forced_model, robot);
+        report(n + 1);
+    } catch (...) {
+        stop = true;
+        for (auto& t : pool) t.join();
+        bar.finish();
+        throw;
+    }
+    while (options.simulate && done.load() < n && !stop) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        report(n + 1);
+    }
+    for (auto& t : pool) t.join();
+    bar.finish();
+    for (const auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    if (options.simulate) {
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            const double a = result.rows[i].sim.vbar, b = result.rows[i + 1].sim.vbar;
+            if ((a < 0) != (b < 0))
+                result.simulated_reversal_hz.push_back(
+                    simulated_reversal(robot, 2 * M_PI * result.rows[i].f_hz, 2 * M_PI * result.rows[i + 1].f_hz) / (2 * M_PI));
+        }
+    }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+std::vector<std::string> sweep_csv_columns(const SweepResult& r) {
+    std::vector<std::string> c = {"f_Hz", "Omega_rad_per_s", "omega", "xi", "lambda", "eta_leading", "min_n_series"};
+    for (int K = 2; K <= r.options.order; K += 2) c.push_back("vbar_order" + std::to_string(K) + "_m_per_s");
+    const int top = r.options.order - r.options.order % 2;
+    c.push_back("vbar_order" + std::to_string(top) + "_body_lengths_per_s");
+    if (r.options.simulate)
+        for (const char* s : {"vbar_sim_m_per_s", "vbar_sim_body_lengths_per_s", "sim_max_floquet", "sim_min_n"}) c.push_back(s);
+    return c;
+}
+
+std::string sweep_csv(const SweepResult& r) {
+    std::ostringstream os;
+    const auto cols = sweep_csv_columns(r);
+    for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
+    os << "\n";
+    const int top = r.options.order - r.options.order % 2;
+    for (const SweepRow& row : r.rows) {
+        const SeriesAtPoint& s = row.series;
+        os << fmt(row.f_hz) << "," << fmt(s.Omega) << "," << fmt(s.normalized.omega) << "," << fmt(s.normalized.xi) << ","
+           << fmt(s.normalized.lambda) << "," << fmt(s.eta_leading) << "," << fmt(s.min_n);
+        for (int K = 2; K <= r.options.order; K += 2) os << "," << fmt(s.vbar(K));
+        os << "," << fmt(s.vbar(top) / r.robot.body_length);
+        if (r.options.simulate)
+            os << "," << fmt(row.sim.vbar) << "," << fmt(row.sim.vbar / r.robot.body_length) << "," << fmt(row.sim.max_floquet)
+               << "," << fmt(row.sim.min_n);
+        os << "\n";
+    }
+    return os.str();
+}
+
+}  // namespace bristlebot::physical
