@@ -22,10 +22,12 @@ add_library(bristlebot_engine STATIC
   src/series/rings.cpp
   src/series/sparse_polynomial.cpp
   src/series/scaled_gaussian.cpp
+  src/series/power_series.cpp
   src/engine/expression_graph.cpp
   src/solve/harmonic_operator.cpp
   src/engine/derivation.cpp
   src/engine/derived_quantities.cpp
+  src/engine/route_correspondence.cpp
   src/check/residual_check.cpp
   src/emit/canonical_print.cpp
   src/emit/json_writer.cpp

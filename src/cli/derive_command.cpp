@@ -15,7 +15,8 @@ struct DeriveOptions {
     std::string order = "4";
     std::string at;
     std::string json;
-    std::string model = "bristlebot";
+    std::string model;
+    std::string route;
     bool numeric = false;
     unsigned digits = 0;
     bool check = false;
@@ -56,7 +57,7 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
         out << "\n";
     };
     if (m.velocity) {
-        out << "mean velocity (mean of " << *m.velocity << "_j; j = 2 is the paper's w*):\n";
+        out << "mean velocity (mean of " << *m.velocity << "_j" << (m.forcing ? "; j = 2 is the paper's w*" : "") << "):\n";
         for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
             if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
     }
@@ -90,14 +91,21 @@ Runner add_derive_command(CLI::App& app) {
                    "(3/2) or decimals. Left-out parameters stay symbolic; with --at, xi = lambda*omega^2 unless given, "
                    "and omega = sqrt(xi/lambda) if only xi and lambda are given.");
     app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
-    app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
+    app.add_option("--route", o->route,
+                   "tuned: n an ansatz tuned so that f is sinusoidal, series in eta (section 3, the default); "
+                   "forced: f = omega^2 r0 sin(tau) given and n unknown, series in r0 (the Appendix)")
+        ->check(CLI::IsMember({"tuned", "forced"}));
+    app.add_option("--model", o->model, "Model file, or a name under derivations/ (instead of --route)")->default_str("bristlebot");
     app.add_flag("--numeric", o->numeric, "Floating-point coefficients (complex double, or CLN floats with --digits)");
     app.add_option("--digits", o->digits, "Decimal digits of the CLN floating-point ring (with --numeric)");
     app.add_flag("--check", o->check, "Also run the independent residual self-check");
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency series");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     return [o]() {
-        auto model = load_model(o->model);
+        if (!o->route.empty() && !o->model.empty()) throw UsageError("give either --route or --model, not both");
+        const std::string model_name =
+            !o->model.empty() ? o->model : o->route == "forced" ? "bristlebot_forced" : "bristlebot";
+        auto model = load_model(model_name);
         DerivationOptions opts;
         opts.order = parse_order(o->order);
         opts.reversal = !o->no_reversal;

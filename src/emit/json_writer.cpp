@@ -51,6 +51,9 @@ json to_json(const Derivation& d) {
     json j;
     j["model"] = d.model->name;
     j["order"] = d.order;
+    // Every series below is indexed by the power of this parameter (eta on
+    // the tuned route, r0 on the forced route).
+    j["small_parameter"] = d.model->small.get_name();
     json params = json::object();
     for (const auto& p : d.model->parameters) {
         json e;
@@ -79,6 +82,10 @@ json to_json(const Derivation& d) {
     j["series"] = series;
     j["mean_velocity"] = exact_list(d, d.mean_velocity, numeric_point);
     j["omega_inv"] = exact_list(d, d.omega_inv, numeric_point);
+    // A model with a forcing output (the tuned route) also gives the force
+    // amplitude r0 as a series in its small parameter and the reversion;
+    // on the forced route r0 is the small parameter itself.
+    if (!d.model->forcing) return j;
     j["forcing_amplitude"] = exact_list(d, d.forcing_amplitude, numeric_point);
     j["eta_of_r0"] = exact_list(d, d.eta_of_r0, numeric_point);
     json first;

@@ -9,6 +9,7 @@
 #include "engine/route_correspondence.h"
 
 #include <chrono>
+#include <cmath>
 
 using namespace GiNaC;
 using namespace check;
@@ -84,7 +85,57 @@ void time_shift(int K, const std::string& at, const std::string& label) {
 }
 
 void time_shift_symbolic() { time_shift(3, "", "all symbolic"); }
-void time_shift_point() { time_shift(6, "xi=2,lambda=1/2,tan_alpha=3/4", "xi=2, lambda=1/2, tan_alpha=3/4, c symbolic"); }
+void time_shift_point() {
+    time_shift(6, "xi=2,lambda=1/2,tan_alpha=3/4", "xi=2, lambda=1/2, tan_alpha=3/4, c symbolic");
+    time_shift(8, "xi=1/3,lambda=5/2,omega=3/7,tan_alpha=2", "xi=1/3, lambda=5/2, omega=3/7, tan_alpha=2, c symbolic");
+}
+
+// sum_p coefficients[p] s^p with the given substitutions, in 30 digits.
+numeric evaluate(const std::vector<ex>& coefficients, const ex& s, const exmap& values) {
+    ex total = 0;
+    for (std::size_t p = 0; p < coefficients.size(); ++p) total += coefficients[p].subs(values) * pow(s, static_cast<int>(p));
+    return ex_to<numeric>(total.evalf());
+}
+
+// The reversal frequency from both routes for the same robot: the tuned
+// route at amplitude eta (eps = c eta^2) reverses at omega_T(eta); there
+// its force amplitude is r0 = |sum_j r_j(omega_T) eta^j|, and the forced
+// route at that r0 with the same eps (c' = eps/r0^2) must reverse at the
+// same omega. Both are truncated at order K = 6 (delta_0..delta_4), so the
+// difference must fall as eta^6.
+void reversal_amplitudes() {
+    const int K = 6;
+    const std::string at = "lambda=1/2,tan_alpha=3/4";  // xi = lambda omega^2, omega symbolic
+    const numeric c(1, 3);
+    bristlebot::DerivationOptions o;
+    o.order = K;
+    const auto tuned = bristlebot::derive(bristlebot_model(), bristlebot::ParameterPoint::parse(at, *bristlebot_model()), o);
+    const auto forced = bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
+    const ex omega = sym("omega"), c_tuned = sym("c"), c_forced = forced_model()->symbols().at("c");
+    verify(tuned.omega_inv.size() == 5 && forced.omega_inv.size() == 5 && !tuned.omega_inv[4].is_zero(),
+           "both routes give omega_inv through the 4th power of their amplitude at order 6");
+    Digits = 30;
+    std::vector<double> etas{0.2, 0.1, 0.05}, gaps;
+    for (const double eta_d : etas) {
+        const numeric eta = ex_to<numeric>(numeric(eta_d).evalf());
+        const numeric omega_T = evaluate(tuned.omega_inv, eta, {{c_tuned, c}});
+        const numeric r0 = abs(evaluate(tuned.forcing_amplitude, eta, {{c_tuned, c}, {omega, omega_T}}));
+        const numeric c_prime = c * eta * eta / (r0 * r0);
+        const numeric omega_F = evaluate(forced.omega_inv, r0, {{c_forced, c_prime}});
+        gaps.push_back(abs(omega_T - omega_F).to_double());
+        std::cout << "      eta = " << eta_d << ": omega_T = " << omega_T.to_double() << ", r0 = " << r0.to_double()
+                  << ", omega_F = " << omega_F.to_double() << ", |difference| = " << gaps.back() << "\n";
+    }
+    bool rate_ok = true;
+    std::string orders;
+    for (std::size_t i = 1; i < gaps.size(); ++i) {
+        const double order = std::log(gaps[i - 1] / gaps[i]) / std::log(etas[i - 1] / etas[i]);
+        orders += std::to_string(order).substr(0, 5) + " ";
+        rate_ok = rate_ok && order >= 6 - 0.3;
+    }
+    verify(rate_ok && gaps.back() < 1e-6, "reversal frequency: tuned and forced routes agree for the same r0 and eps, "
+                                          "the difference falling as eta^6 (observed orders " + orders + ")");
+}
 
 }  // namespace
 
@@ -92,5 +143,6 @@ int main(int argc, char** argv) {
     return run(argc, argv, {{"eps_fixed_symbolic", eps_fixed_symbolic},
                             {"eps_fixed_point", eps_fixed_point},
                             {"time_shift_symbolic", time_shift_symbolic},
-                            {"time_shift_point", time_shift_point}});
+                            {"time_shift_point", time_shift_point},
+                            {"reversal_amplitudes", reversal_amplitudes}});
 }

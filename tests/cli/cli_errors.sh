@@ -36,6 +36,8 @@ expect_error "malformed --at" "expected NAME=VALUE" derive --order 2 --at xi
 expect_error "unknown option" "error" derive --order 2 --frobnicate
 expect_error "unknown sub-command" "error" frobnicate
 expect_error "existing output" "exists" derive --order 1 --json "$work" 
+expect_error "unknown route" "route" derive --order 2 --route sideways
+expect_error "route and model" "either --route or --model" derive --order 2 --route forced --model bristlebot
 expect_error "unwritable output" "cannot write" derive --order 1 --json /nonexistent-dir/x.json
 
 for cmd in "" derive; do
@@ -60,6 +62,22 @@ assert d["mean_velocity"][2]["exact"] == "-3/13" and abs(d["mean_velocity"][2]["
 assert d["omega_inv"][0]["exact"] == "1"
 PY
 then pass "JSON layout: documented keys, omega = sqrt(xi/lambda) = 2, mean_velocity[2] = -3/13"; else fail "JSON layout"; fi
+# The forced route: same layout, series in r0. Its mean(w_2) is the tuned
+# w* = -3/13 divided by rho_omega^2 = r_1^2 = 541/3328: -768/541.
+"$bin" derive --route forced --order 4 --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3 --json "$work/f.json" 2>/dev/null
+if python3 - "$work/a.json" "$work/f.json" <<'PY'
+import json, sys
+from fractions import Fraction
+t, f = (json.load(open(p)) for p in sys.argv[1:3])
+assert t["small_parameter"] == "eta" and f["small_parameter"] == "r0"
+assert "eta_of_r0" not in f and "forcing_amplitude" not in f
+assert set(f["series"]) == {"theta", "w", "n"} and len(f["series"]["n"]) == 5
+rho2 = Fraction(541, 3328)
+assert abs(t["forcing_amplitude"][1]["value"] ** 2 - float(rho2)) < 1e-15
+assert Fraction(f["mean_velocity"][2]["exact"]) == Fraction(t["mean_velocity"][2]["exact"]) / rho2
+assert f["omega_inv"][2]["exact"] == t["omega_inv"][2]["exact"]
+PY
+then pass "--route forced: JSON in r0, mean(w_2) = w*/rho_omega^2 = -768/541, same delta_2"; else fail "--route forced JSON"; fi
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
