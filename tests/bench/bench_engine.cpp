@@ -57,5 +57,12 @@ int main(int argc, char** argv) {
     run(model, "symbolic", "", 4, 1, true);
     for (int K : {8, 16, 32})
         if (K <= max_rational) run(model, "rational", "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", K, K <= 16 ? 3 : 1, false);
+    // The two routes side by side (issue 7): at a rational point, and with
+    // omega left symbolic (xi = lambda omega^2) so that omega_inv is derived.
+    auto forced = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
+    for (const auto& [label, m] : {std::pair{"tuned", model}, std::pair{"forced", forced}}) {
+        run(m, label, "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 8, 5, false);
+        run(m, label, "lambda=1/2,tan_alpha=3/4,c=1/3", 8, 5, true);
+    }
     return 0;
 }
