@@ -19,7 +19,7 @@ namespace bristlebot::cli {
 namespace {
 
 struct SweepCliOptions {
-    std::string robot, set, csv, plot, order = "4", model = "bristlebot_forced";
+    std::string robot, set, csv, plot, plot_script, order = "4", model = "bristlebot_forced";
     double from = NAN, to = NAN;
     int points = 41;
     unsigned threads = 0;
@@ -83,6 +83,7 @@ Runner add_sweep_command(CLI::App& app) {
     app.add_flag("--simulate", o->simulate, "Also integrate the dimensional model at every point");
     app.add_option("--csv", o->csv, "Write the table as CSV to FILE ('-' for stdout)");
     app.add_option("--plot", o->plot, "Plot vbar against frequency with gnuplot to FILE.svg or FILE.png");
+    app.add_option("--plot-script", o->plot_script, "Also write the gnuplot script of the plot (with inline data) to FILE");
     app.add_option("--threads", o->threads, "Worker threads for --simulate (default: all cores)");
     app.add_option("--model", o->model, "Forced-route model file or name")->default_str("bristlebot_forced");
     app.add_flag("--force", o->force, "Overwrite existing output files");
@@ -110,6 +111,7 @@ Runner add_sweep_command(CLI::App& app) {
         const auto result = physical::run_sweep(load_model(o->model), robot, opt);
         if (!o->csv.empty()) write_output(o->csv, physical::sweep_csv(result), o->force);
         if (!o->plot.empty()) physical::render_gnuplot(physical::sweep_gnuplot_script(result), o->plot, o->force);
+        if (!o->plot_script.empty()) write_output(o->plot_script, physical::sweep_gnuplot_script(result), o->force);
         (o->csv == "-" ? std::cerr : std::cout) << summary(result);
         return 0;
     };

@@ -1,6 +1,7 @@
 // bristlebot verify: the series against direct numerical integration
 // (src/verify/convergence.h); tables on stdout, optional JSON.
 #include "cli/command.h"
+#include "physical/gnuplot.h"
 #include "verify/convergence.h"
 
 #include <cmath>
@@ -20,6 +21,7 @@ struct VerifyOptions {
     std::string at;
     std::string eta = "0.2,0.1,0.05,0.025";
     std::string json;
+    std::string plot;
     std::string model = "bristlebot";
     bool force = false;
     bool no_reversal = false;
@@ -40,6 +42,52 @@ std::vector<double> parse_etas(const std::string& text) {
     return out;
 }
 
+// Error against eta on log axes, one series per check, each with the dashed
+// line of its predicted slope through its smallest-eta point.
+std::string convergence_plot_script(const verify::ConvergenceReport& r) {
+    struct Curve {
+        std::string title;
+        double predicted;
+        std::vector<std::pair<double, double>> points;
+    };
+    std::vector<Curve> curves;
+    Curve th{"n-given max|theta - theta(K)|", r.ngiven_predicted, {}}, w{"n-given max|w - w(K)|", r.ngiven_predicted, {}};
+    for (const auto& row : r.ngiven) {
+        th.points.push_back({row.eta, row.err_theta});
+        w.points.push_back({row.eta, row.err_w});
+    }
+    Curve f{"forced |mean w - series|", r.forced_predicted, {}};
+    for (const auto& row : r.forced) f.points.push_back({row.eta, row.err});
+    Curve rv{"reversal |omega root - omega inv series|", r.reversal_predicted, {}};
+    for (const auto& row : r.reversal) rv.points.push_back({row.eta, row.err});
+    for (Curve* c : {&th, &w, &f, &rv})
+        if (!c->points.empty()) curves.push_back(*c);
+    std::ostringstream s;
+    s.precision(10);
+    s << "set title \"bristlebot verify, order K = " << r.order << " at " << r.point << "\" noenhanced\n"
+      << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'eta'\nset ylabel 'error'\nset grid\n"
+      << "set key left top\n";
+    std::string plots;
+    int color = 1;
+    for (const Curve& c : curves) {
+        const auto [e0, y0] = c.points.back();
+        if (!plots.empty()) plots += ", \\\n     ";
+        std::ostringstream line;
+        line.precision(10);
+        line << "'-' using 1:2 with linespoints pt 7 lw 2 lc " << color << " title '" << c.title << "', "
+             << y0 << "*(x/" << e0 << ")**" << c.predicted << " with lines dt 2 lc " << color << " title 'slope "
+             << c.predicted << "'";
+        plots += line.str();
+        ++color;
+    }
+    s << "plot " << plots << "\n";
+    for (const Curve& c : curves) {
+        for (const auto& [e, y] : c.points) s << e << " " << std::max(y, 1e-300) << "\n";
+        s << "e\n";
+    }
+    return s.str();
+}
+
 }  // namespace
 
 Runner add_verify_command(CLI::App& app) {
@@ -52,6 +100,7 @@ Runner add_verify_command(CLI::App& app) {
     app.add_option("--eta", o->eta, "Decreasing values of eta, comma-separated")->default_str("0.2,0.1,0.05,0.025");
     app.add_option("--json", o->json, "Also write the results as JSON to FILE ('-' for stdout, tables then go to stderr)");
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
+    app.add_option("--plot", o->plot, "Plot the errors against eta (log axes, predicted slopes) to FILE.svg or FILE.png");
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency check");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     app.footer(
@@ -75,7 +124,9 @@ Runner add_verify_command(CLI::App& app) {
             if (std::ifstream(o->json) && !o->force)
                 throw UsageError("output file " + o->json + " exists (use --force to overwrite)");
         }
+        if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
         const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
+        if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);
         if (!o->json.empty()) write_output(o->json, verify::to_json(report).dump(1) + "\n", o->force);
         (o->json == "-" ? std::cerr : std::cout) << verify::format_tables(report);
         return report.ok() ? 0 : 1;
