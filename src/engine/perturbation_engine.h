@@ -142,6 +142,7 @@ private:
     const Solver& solver(int k) {
         auto it = solvers_.find(k);
         if (it != solvers_.end()) return it->second;
+        if constexpr (!Ring::exact) return solvers_.emplace(k, numeric_solver(k)).first->second;
         const HarmonicOperator::Inverse inv = operator_.inverse(k);
         Solver s;
         const GiNaC::ex q = inv.denominator.subs(value_map()).normal();
@@ -157,6 +158,52 @@ private:
             for (unsigned r = 0; r < inv.numerator.cols(); ++r) s.numerator.back().push_back(ring_.constant(inv.numerator(c, r)));
         }
         return solvers_.emplace(k, std::move(s)).first->second;
+    }
+
+    // Floating rings: L(k) evaluated entry by entry, inverted as adj(L)/det
+    // in the ring (the exact rings keep the symbolic closed form, which the
+    // floating ones would only round; this skips a symbolic 3x3 inverse and
+    // its normalization per harmonic, ~10% of a K = 200 run).
+    Solver numeric_solver(int k) const {
+        const GiNaC::matrix Lk = operator_.matrix(k);
+        const std::size_t n = Lk.rows();
+        std::vector<std::vector<Elem>> L(n, std::vector<Elem>(n));
+        for (std::size_t r = 0; r < n; ++r)
+            for (std::size_t c = 0; c < n; ++c) L[r][c] = ring_.constant(Lk(static_cast<unsigned>(r), static_cast<unsigned>(c)));
+        std::vector<std::size_t> all(n);
+        for (std::size_t i = 0; i < n; ++i) all[i] = i;
+        const Elem det = determinant(L, all, all);
+        if (Ring::is_zero(det))
+            throw EngineError("the linear operator at harmonic " + std::to_string(k) + " is singular at this parameter point");
+        Solver s;
+        s.inverse_denominator = ring_.constant(1 / Ring::to_ex(det));
+        s.numerator.assign(n, std::vector<Elem>(n, Ring::zero()));
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < n; ++j) {
+                // adj(L)_{ij} = (-1)^{i+j} det(L without row j and column i)
+                std::vector<std::size_t> rows, cols;
+                for (std::size_t r = 0; r < n; ++r) if (r != j) rows.push_back(r);
+                for (std::size_t c = 0; c < n; ++c) if (c != i) cols.push_back(c);
+                const Elem minor = n == 1 ? ring_.rational(1, 1) : determinant(L, rows, cols);
+                s.numerator[i][j] = (i + j) % 2 ? Ring::zero() - minor : minor;
+            }
+        return s;
+    }
+
+    // Determinant of the submatrix of L on the given rows and columns
+    // (Laplace expansion along the first row: the operators are 2x2 to 4x4).
+    static Elem determinant(const std::vector<std::vector<Elem>>& L, const std::vector<std::size_t>& rows,
+                            const std::vector<std::size_t>& cols) {
+        if (rows.size() == 1) return L[rows[0]][cols[0]];
+        Elem det = Ring::zero();
+        const std::vector<std::size_t> rest(rows.begin() + 1, rows.end());
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            std::vector<std::size_t> sub;
+            for (std::size_t cc = 0; cc < cols.size(); ++cc) if (cc != c) sub.push_back(cols[cc]);
+            const Elem term = L[rows[0]][cols[c]] * determinant(L, rest, sub);
+            det = c % 2 ? det - term : det + term;
+        }
+        return det;
     }
 
     GiNaC::exmap value_map() const { return ring_values(ring_); }

@@ -1,6 +1,8 @@
 // Coefficient rings for the perturbation engine. Each ring is a policy with
 //   Elem                          the element type (+, -, * as operators),
 //   zero(), is_zero, conj,        static element operations,
+//   add_mul(acc, x, y)            acc = acc + x*y (the product kernels),
+//   add_mul_mirror(s, m, x, y, c) s += x*y, m += c ? x*conj(y) : conj(x)*y,
 //   times_ik_power(x, k, m)       x * (i k)^m, the Fourier image of d^m/dtau^m,
 //   constant(ex)                  a constant expression of the parameters,
 //   to_ex(x)                      back to an exact GiNaC expression.
@@ -33,6 +35,11 @@ public:
     static Elem zero() { return Elem(); }
     static bool is_zero(const Elem& x) { return x.is_zero(); }
     static Elem conj(const Elem& x) { return x.conj(); }
+    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
+    static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
+        sum = sum + x * y;
+        mirror = mirror + (conj_second ? x * y.conj() : x.conj() * y);
+    }
     static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
         return x.times(cln::expt(cln::complex(0, k), m));
@@ -61,6 +68,11 @@ public:
     static Elem zero() { return Elem(); }
     static bool is_zero(const Elem& x) { return x.is_zero(); }
     static Elem conj(const Elem& x) { return x.conj(); }
+    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
+    static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
+        sum = sum + x * y;
+        mirror = mirror + (conj_second ? x * y.conj() : x.conj() * y);
+    }
     static Elem real_part_times2(const Elem& x) { return x.real_part_times2(); }
     static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
     Elem constant(const GiNaC::ex& e) const;
@@ -83,6 +95,22 @@ public:
     static Elem zero() { return 0; }
     static bool is_zero(const Elem& x) { return cln::zerop(x); }
     static Elem conj(const Elem& x) { return cln::conjugate(x); }
+    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
+    // x*y and its mirror from the four real products of x = a + ib, y = c + id,
+    // each rounded exactly as CLN's complex product would round it:
+    //   x y = (ac - bd) + i(ad + bc),  conj(x) y = (ac + bd) + i(ad - bc).
+    static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
+        const cln::cl_R b = cln::imagpart(x), d = cln::imagpart(y);
+        if (cln::zerop(b) || cln::zerop(d)) {  // CLN has a separate rule for real factors
+            sum = sum + x * y;
+            mirror = mirror + (conj_second ? x * cln::conjugate(y) : cln::conjugate(x) * y);
+            return;
+        }
+        const cln::cl_R a = cln::realpart(x), c = cln::realpart(y);
+        const cln::cl_R ac = a * c, bd = b * d, ad = a * d, bc = b * c;
+        sum = sum + cln::complex(ac - bd, ad + bc);
+        mirror = mirror + cln::complex(ac + bd, conj_second ? bc - ad : ad - bc);
+    }
     static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
         return x * cln::expt(cln::complex(0, k), m);
@@ -108,6 +136,19 @@ public:
     static Elem zero() { return 0.0; }
     static bool is_zero(const Elem& x) { return x.real() == 0.0 && x.imag() == 0.0; }
     static Elem conj(const Elem& x) { return std::conj(x); }
+    // acc += x*y with the textbook product (what operator* computes for
+    // finite values), without its NaN-recovery branch in the inner loop.
+    static void add_mul(Elem& acc, const Elem& x, const Elem& y) {
+        const double re = x.real() * y.real() - x.imag() * y.imag();
+        const double im = x.real() * y.imag() + x.imag() * y.real();
+        acc = Elem(acc.real() + re, acc.imag() + im);
+    }
+    static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
+        const double ac = x.real() * y.real(), bd = x.imag() * y.imag();
+        const double ad = x.real() * y.imag(), bc = x.imag() * y.real();
+        sum = Elem(sum.real() + (ac - bd), sum.imag() + (ad + bc));
+        mirror = Elem(mirror.real() + (ac + bd), mirror.imag() + (conj_second ? bc - ad : ad - bc));
+    }
     static Elem real_part_times2(const Elem& x) { return 2.0 * x.real(); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
         Elem f = 1.0;

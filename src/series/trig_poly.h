@@ -68,34 +68,46 @@ public:
 
     // Adds a*b to *this (Cauchy product over all integer harmonics, using
     // X_{-k} = conj(X_k)); this is the inner loop of the whole engine.
+    // X_p Y_q lands on p + q and its mirror image on |p - q|: conj(X_p) Y_q
+    // (q > p) or X_p conj(Y_q) (q < p); Ring::add_mul_mirror forms both from
+    // the same four real products. Only nonzero harmonics are visited (a
+    // parity-symmetric model fills every other one), in increasing (p, q),
+    // so every coefficient sums its terms in the order of a dense double loop.
     void add_product(const TrigPoly& a, const TrigPoly& b) {
         if (a.c_.empty() || b.c_.empty()) return;
-        const std::size_t da = a.c_.size(), db = b.c_.size();
-        const std::size_t d = da + db - 1;
+        const std::size_t d = a.c_.size() + b.c_.size() - 1;
         if (c_.size() < d) c_.resize(d, Ring::zero());
-        std::vector<Elem> ca, cb;  // conjugates, computed once
-        conjugates(a, ca);
-        conjugates(b, cb);
-        for (std::size_t p = 0; p < da; ++p) {
-            if (Ring::is_zero(a.c_[p])) continue;
-            for (std::size_t q = 0; q < db; ++q) {
-                if (Ring::is_zero(b.c_[q])) continue;
-                // X_p Y_q lands on k = p + q; conj(X_p) Y_q on q - p; X_p conj(Y_q) on p - q.
-                c_[p + q] = c_[p + q] + a.c_[p] * b.c_[q];
-                if (p >= 1 && q > p) c_[q - p] = c_[q - p] + ca[p] * b.c_[q];
-                if (q >= 1 && p > q) c_[p - q] = c_[p - q] + a.c_[p] * cb[q];
-                if (p >= 1 && p == q) c_[0] = c_[0] + Ring::real_part_times2(ca[p] * b.c_[q]) ;
+        thread_local std::vector<std::size_t> ia, ib;
+        nonzero(a, ia);
+        nonzero(b, ib);
+        const std::size_t nb = ib.size();
+        Elem* c = c_.data();
+        const Elem* y = b.c_.data();
+        for (const std::size_t p : ia) {
+            const Elem& x = a.c_[p];
+            std::size_t v = 0;
+            if (ib[0] == 0) Ring::add_mul(c[p], x, y[0]), ++v;  // q = 0 has no mirror image
+            if (p == 0) {
+                for (; v < nb; ++v) Ring::add_mul(c[ib[v]], x, y[ib[v]]);
+                continue;
             }
+            for (; v < nb && ib[v] < p; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[p - ib[v]], x, y[ib[v]], true);
+            if (v < nb && ib[v] == p) {
+                Ring::add_mul(c[2 * p], x, y[p]);
+                c[0] = c[0] + Ring::real_part_times2(Ring::conj(x) * y[p]);
+                ++v;
+            }
+            for (; v < nb; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[ib[v] - p], x, y[ib[v]], false);
         }
     }
 
     const std::vector<Elem>& coefficients() const { return c_; }
 
 private:
-    static void conjugates(const TrigPoly& a, std::vector<Elem>& out) {
-        out.resize(a.c_.size());
+    static void nonzero(const TrigPoly& a, std::vector<std::size_t>& index) {
+        index.clear();
         for (std::size_t k = 0; k < a.c_.size(); ++k)
-            out[k] = Ring::is_zero(a.c_[k]) ? a.c_[k] : Ring::conj(a.c_[k]);
+            if (!Ring::is_zero(a.c_[k])) index.push_back(k);
     }
     std::vector<Elem> c_;
 };
