@@ -63,6 +63,7 @@ target_link_libraries(bristlebot_physical PUBLIC bristlebot_engine bristlebot_nu
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
 install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model DESTINATION share/bristlebot/derivations)
+install(DIRECTORY derivations/robots DESTINATION share/bristlebot/derivations)
 
 enable_testing()
 add_subdirectory(tests)

@@ -20,3 +20,6 @@ echo "== export"
 (cd "$out" && pdflatex -halt-on-error -interaction=nonstopmode bristlebot_order4.tex >/dev/null && echo "wrote $out/bristlebot_order4.pdf")
 echo "== verify (order 4 at xi=2, lambda=1/2, tan_alpha=3/4, c=1/3)"
 ./build/bristlebot verify --order 4
+echo "== sweep (toothbrush-head robot, derivations/robots/toothbrush.json: series orders 2..4 and direct simulation)"
+./build/bristlebot sweep --robot derivations/robots/toothbrush.json --from 40 --to 100 --points 13 --order 4 --simulate \
+  --csv "$out/toothbrush_sweep.csv" --plot "$out/toothbrush_sweep.svg" --force
