@@ -115,8 +115,125 @@ std::string print(const ex& e) {
     return s.str();
 }
 
+// --- LaTeX ------------------------------------------------------------------
+// The same canonical order (terms sorted by their text without sign, factors
+// sorted by text, sums in products with the sign convention of sum_sign),
+// typeset: fractions, \sqrt, ^{...}, TeX names of symbols, no '*'.
+
+std::string latex(const ex& e);
+
+std::string latex_numeric(const numeric& n) {
+    if (n.is_integer()) return number(n);
+    if (n.is_rational()) {
+        const std::string sign = n.is_negative() ? "-" : "";
+        return sign + "\\frac{" + number(abs(n.numer())) + "}{" + number(n.denom()) + "}";
+    }
+    std::ostringstream s;
+    s << GiNaC::latex << ex(n);
+    return s.str();
+}
+
+bool latex_needs_parens_as_base(const ex& b) {
+    return is_a<add>(b) || is_a<mul>(b) || is_a<power>(b) ||
+           (is_a<numeric>(b) && (ex_to<numeric>(b).is_negative() || !ex_to<numeric>(b).is_integer()));
+}
+
+std::string latex_power(const ex& base, const ex& expo) {
+    if (expo.is_equal(numeric(1, 2))) return "\\sqrt{" + latex(base) + "}";
+    std::string b = latex(base);
+    if (latex_needs_parens_as_base(base)) b = "\\left(" + b + "\\right)";
+    if (expo.is_equal(1)) return b;
+    return b + "^{" + latex(expo) + "}";
+}
+
+// A product of `factors` (the operands of a mul, or a single power).
+std::string latex_mul(const exvector& factors) {
+    numeric coeff = 1;
+    std::vector<std::string> num, den;
+    for (const ex& f : factors) {
+        if (is_a<numeric>(f)) {
+            coeff *= ex_to<numeric>(f);
+            continue;
+        }
+        ex base = f, expo = 1;
+        if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
+        const bool integer_power = is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer();
+        if (is_a<add>(base) && integer_power && sum_sign(base) < 0) {
+            base = expand(-base);
+            if (ex_to<numeric>(expo).is_odd()) coeff = -coeff;
+        }
+        if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative()) den.push_back(latex_power(base, -expo));
+        else if (is_a<add>(base) && expo.is_equal(1)) num.push_back("\\left(" + latex(base) + "\\right)");
+        else num.push_back(latex_power(base, expo));
+    }
+    if (!coeff.is_real() || !coeff.is_rational()) {  // a float or complex coefficient: a plain factor
+        num.insert(num.begin(), "\\left(" + latex_numeric(coeff) + "\\right)");
+        coeff = 1;
+    }
+    std::sort(num.begin(), num.end());
+    std::sort(den.begin(), den.end());
+    const std::string sign = coeff.is_negative() ? "-" : "";
+    const numeric a = abs(coeff);
+    if (!a.numer().is_equal(1)) num.insert(num.begin(), number(a.numer()));
+    if (!a.denom().is_equal(1)) den.insert(den.begin(), number(a.denom()));
+    auto join = [](const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : " ") + x;
+        return s.empty() ? std::string("1") : s;
+    };
+    if (den.empty()) return sign + join(num);
+    return sign + "\\frac{" + join(num) + "}{" + join(den) + "}";
+}
+
+std::string latex_add(const ex& e) {
+    std::vector<std::string> terms;
+    for (const ex& t : e) terms.push_back(latex(t));
+    std::sort(terms.begin(), terms.end(), [](const std::string& a, const std::string& b) {
+        const std::string ua = a[0] == '-' ? a.substr(1) : a, ub = b[0] == '-' ? b.substr(1) : b;
+        return ua != ub ? ua < ub : a < b;
+    });
+    std::string out;
+    for (const auto& t : terms) out += (out.empty() || t[0] == '-' ? "" : "+") + t;
+    return out;
+}
+
+std::string latex_function(const ex& e) {
+    static const std::map<std::string, std::string> names = {
+        {"sin", "\\sin"}, {"cos", "\\cos"}, {"tan", "\\tan"}, {"atan", "\\arctan"}, {"exp", "\\exp"}, {"log", "\\log"}};
+    const std::string name = ex_to<function>(e).get_name();
+    std::string args;
+    for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + latex(e.op(i));
+    if (name == "abs") return "\\left|" + args + "\\right|";
+    auto it = names.find(name);
+    return (it != names.end() ? it->second : "\\operatorname{" + name + "}") + "\\left(" + args + "\\right)";
+}
+
+std::string latex(const ex& e) {
+    if (is_a<numeric>(e)) return latex_numeric(ex_to<numeric>(e));
+    if (is_a<add>(e)) return latex_add(e);
+    if (is_a<mul>(e)) return latex_mul(exvector(e.begin(), e.end()));
+    if (is_a<power>(e)) {
+        if (is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_negative()) return latex_mul({e});
+        return latex_power(e.op(0), e.op(1));
+    }
+    if (is_a<function>(e)) return latex_function(e);
+    std::ostringstream s;  // symbols (their TeX names) and constants such as Pi
+    s << GiNaC::latex << e;
+    return s.str();
+}
+
 }  // namespace
 
 std::string canonical_string(const ex& e) { return print(e); }
+std::string canonical_latex(const ex& e) { return latex(e); }
+
+exvector canonical_operands(const ex& e) {
+    std::vector<std::pair<std::string, ex>> keyed;
+    for (const ex& x : e) keyed.push_back({print(x), x});
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    exvector out;
+    for (const auto& [k, x] : keyed) out.push_back(x);
+    return out;
+}
 
 }  // namespace bristlebot

@@ -2,7 +2,8 @@
 // sums and products by hash values that depend on type-info addresses, so
 // its own printer can order terms differently from run to run. Here terms
 // and factors are sorted by their printed text: the same expression always
-// prints the same bytes, in GiNaC's input syntax (so it parses back).
+// prints the same bytes, in GiNaC's input syntax (so it parses back), or
+// as LaTeX.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -12,5 +13,11 @@
 namespace bristlebot {
 
 std::string canonical_string(const GiNaC::ex& e);
+// The same canonical order, typeset as LaTeX math (fractions, \sqrt, TeX
+// names of symbols): for the LaTeX document.
+std::string canonical_latex(const GiNaC::ex& e);
+// The operands of e (terms of a sum, factors of a product) sorted by their
+// canonical text: a traversal order that does not depend on hash values.
+GiNaC::exvector canonical_operands(const GiNaC::ex& e);
 
 }  // namespace bristlebot

@@ -1,6 +1,6 @@
 #include "emit/latex_document.h"
 
-#include "emit/json_writer.h"
+#include "emit/canonical_print.h"
 
 #include <algorithm>
 #include <cctype>
@@ -114,16 +114,12 @@ public:
             for (int k = 0; k <= m.max_derivative(f.name); ++k) {
                 std::string t = tex_name(f.name);
                 t = k == 0 ? t : k == 1 ? "\\dot{" + t + "}" : k == 2 ? "\\ddot{" + t + "}" : t + "^{(" + std::to_string(k) + ")}";
-                rename_[m.derivative_symbol(f.name, k)] = realsymbol("d" + f.name, t);
+                rename_[m.derivative_symbol(f.name, k)] = realsymbol("d" + std::to_string(k) + f.name, t);
             }
     }
 
     // LaTeX of a short expression.
-    std::string tex(const ex& e) const {
-        std::ostringstream s;
-        s << latex << e;
-        return post(s.str());
-    }
+    std::string tex(const ex& e) const { return post(canonical_latex(e)); }
 
     // Prepares an expression: TeX symbols, named factors.
     ex prepare(const ex& e) { return name_factors(e.subs(rename_)); }
@@ -224,8 +220,7 @@ private:
             if (!positive_integer && is_a<add>(base) && base.nops() > 1) return name_factor_power(name_factors(base), expo);
             if (!positive_integer && is_a<mul>(base)) {  // radicands: name their polynomial factors
                 ex prod = 1;
-                for (std::size_t i = 0; i < base.nops(); ++i) {
-                    const ex f = base.op(i);
+                for (const ex& f : canonical_operands(base)) {
                     if (is_a<add>(f)) prod *= name_factor_power(name_factors(f), 1);
                     else if (is_a<power>(f) && is_a<add>(f.op(0))) prod *= name_factor_power(name_factors(f.op(0)), f.op(1));
                     else prod *= name_factors(f);
@@ -234,6 +229,11 @@ private:
             }
         }
         if (e.nops() == 0) return e;
+        if (is_a<add>(e) || is_a<mul>(e)) {  // canonical order, so that D_1, D_2, ... are numbered the same on every run
+            ex r = is_a<add>(e) ? ex(0) : ex(1);
+            for (const ex& x : canonical_operands(e)) r = is_a<add>(e) ? r + name_factors(x) : r * name_factors(x);
+            return r;
+        }
         struct Fn : map_function {
             Printer* self;
             explicit Fn(Printer* p) : self(p) {}
@@ -262,7 +262,8 @@ private:
     std::vector<std::string> sum_tokens(const ex& e) const {
         std::vector<std::string> out;
         if (!is_a<add>(e)) return {tex(e)};
-        for (std::size_t i = 0; i < e.nops(); ++i) out.push_back(term_string(e.op(i), i == 0));
+        const exvector terms = canonical_operands(e);
+        for (std::size_t i = 0; i < terms.size(); ++i) out.push_back(term_string(terms[i], i == 0));
         return out;
     }
 
@@ -285,7 +286,7 @@ private:
                 if (g.rest.is_equal(rest)) { g.terms.push_back({coef, poly}); return; }
             groups.push_back({rest, {{coef, poly}}});
         };
-        if (is_a<add>(e)) for (const ex& t : e) add_term(t);
+        if (is_a<add>(e)) for (const ex& t : canonical_operands(e)) add_term(t);
         else add_term(e);
         std::vector<std::string> out;
         for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -294,11 +295,10 @@ private:
                 out.push_back(term_string(G.terms[0].first * G.terms[0].second * G.rest, g == 0));
                 continue;
             }
-            std::sort(G.terms.begin(), G.terms.end(), [](const auto& a, const auto& b) {
+            std::stable_sort(G.terms.begin(), G.terms.end(), [](const auto& a, const auto& b) {
                 const int da = a.second.is_equal(1) ? 0 : static_cast<int>(a.second.nops());
                 const int db = b.second.is_equal(1) ? 0 : static_cast<int>(b.second.nops());
-                if (da != db) return da < db;
-                return ex_is_less()(a.second, b.second);
+                return da < db;  // terms arrive in canonical order
             });
             numeric content = 0;
             for (const auto& [c, p] : G.terms) content = content.is_zero() ? abs(c) : gcd(content.numer(), c.numer()) / lcm(content.denom(), c.denom());
@@ -534,7 +534,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
             std::vector<std::string> tokens;
             if (is_a<add>(poly)) {
                 // Sort terms by total degree for readability.
-                exvector terms(poly.begin(), poly.end());
+                exvector terms = canonical_operands(poly);
                 std::stable_sort(terms.begin(), terms.end(), [](const ex& a, const ex& b) {
                     return a.nops() < b.nops();
                 });

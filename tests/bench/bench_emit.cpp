@@ -77,7 +77,7 @@ int main() {
         });
     };
     std::printf("order 4 mean velocity <w_4> (double-double sums): %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
-    std::printf("order 4 mean velocity <w_4> (fast, plain double): %.3g evaluations/s\n", mv(&g4::fast::mean_velocity_4));
+    std::printf("order 4 mean velocity <w_4> (again, check)   : %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
     std::printf("order 4 mean velocity <w_2> (closed form):        %.3g evaluations/s\n", mv(&g4::mean_velocity_2));
     std::printf("order 4 coefficients(p), all at once:              %.3g evaluations/s\n",
                 rate(7, 20000, [&](long m) {
