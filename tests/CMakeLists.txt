@@ -41,3 +41,9 @@ target_link_libraries(check_appendix PRIVATE bristlebot_engine)
 foreach(case equilibrium jacobian characteristic_polynomial routh_hurwitz engine_operator)
   add_test(NAME appendix.${case} COMMAND check_appendix ${case})
 endforeach()
+
+# Issue 4's ratio: one periodic orbit against one evaluation of the generated series.
+add_executable(bench_orbit_vs_series EXCLUDE_FROM_ALL bench/bench_orbit_vs_series.cpp)
+target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_numerics)
+add_dependencies(benchmark bench_orbit_vs_series)
+add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_orbit_vs_series)
