@@ -13,19 +13,6 @@ using namespace check;
 
 namespace {
 
-std::shared_ptr<const bristlebot::Model> forced_model() {
-    static auto m = std::make_shared<const bristlebot::Model>(
-        bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
-    return m;
-}
-
-bristlebot::Derivation derive_forced(int K, const std::string& at) {
-    bristlebot::DerivationOptions o;
-    o.order = K;
-    o.reversal = false;
-    return bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
-}
-
 void residual() {
     for (int K = 1; K <= 6; ++K) {
         const auto d = derive_forced(K, "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3");

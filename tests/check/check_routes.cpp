@@ -18,19 +18,6 @@ using bristlebot::RouteCorrespondence;
 
 namespace {
 
-std::shared_ptr<const bristlebot::Model> forced_model() {
-    static auto m = std::make_shared<const bristlebot::Model>(
-        bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
-    return m;
-}
-
-bristlebot::Derivation derive_forced(int K, const std::string& at) {
-    bristlebot::DerivationOptions o;
-    o.order = K;
-    o.reversal = false;
-    return bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
-}
-
 // First order at which the series differ, or -1.
 int first_difference(const PowerSeries& a, const PowerSeries& b, std::string& detail) {
     for (int j = 0; j <= std::min(a.order(), b.order()); ++j)

@@ -44,6 +44,20 @@ inline bristlebot::Derivation derive_at(int K, const std::string& at = "", bool 
     return bristlebot::derive(bristlebot_model(), bristlebot::ParameterPoint::parse(at, *bristlebot_model()), o);
 }
 
+// The forced route (the Appendix): f given, n unknown, series in r0.
+inline std::shared_ptr<const bristlebot::Model> forced_model() {
+    static auto m = std::make_shared<const bristlebot::Model>(
+        bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
+    return m;
+}
+
+inline bristlebot::Derivation derive_forced(int K, const std::string& at, bool reversal = false) {
+    bristlebot::DerivationOptions o;
+    o.order = K;
+    o.reversal = reversal;
+    return bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
+}
+
 // Symbols of the bristle-bot model by name.
 inline GiNaC::ex sym(const std::string& name) { return bristlebot_model()->symbols().at(name); }
 
