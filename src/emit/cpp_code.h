@@ -4,7 +4,11 @@
 // the reversion eta(r0), rho/phi and truncated reconstructions of every
 // series (value and tau-derivative) become plain double functions; each
 // function evaluates its expression with common subexpressions (powers,
-// denominator factors) computed once into locals.
+// denominator factors) computed once into locals, every polynomial in
+// Horner form with a first-order bound on its rounding error, and in
+// double-double only where that bound exceeds 2^-46 of the value. The
+// text is canonical: terms, factors and locals in an order that does not
+// depend on GiNaC's hash values, so the output is byte-identical per run.
 #pragma once
 
 #include "engine/derivation.h"

@@ -1,7 +1,8 @@
 // Benchmark of the emitters and the generated code (not a test):
 // evaluations per second of the generated mean velocity (order 4,
-// symbolic) and of theta(eta, tau) (order 6), and the time to emit the
-// order-6 LaTeX and C++ (derivation time reported separately). Medians.
+// symbolic) and of theta(eta, tau) (order 6, symbolic, coefficients at a
+// point), and the time to emit the symbolic order-4 and order-6 LaTeX and
+// C++ (derivation time reported separately). Medians.
 #include "emit/cpp_code.h"
 #include "emit/latex_document.h"
 
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -76,8 +78,7 @@ int main() {
             return s;
         });
     };
-    std::printf("order 4 mean velocity <w_4> (double-double sums): %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
-    std::printf("order 4 mean velocity <w_4> (again, check)   : %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
+    std::printf("order 4 mean velocity <w_4>:                       %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
     std::printf("order 4 mean velocity <w_2> (closed form):        %.3g evaluations/s\n", mv(&g4::mean_velocity_2));
     std::printf("order 4 coefficients(p), all at once:              %.3g evaluations/s\n",
                 rate(7, 20000, [&](long m) {
@@ -89,32 +90,38 @@ int main() {
                     }
                     return s;
                 }));
-    const g6::Coefficients c6 = g6::coefficients(g6::Parameters{});
-    std::printf("order 6 theta(eta, tau) from coefficients (at %s): %.3g evaluations/s\n", BRISTLEBOT_ORDER6_AT,
+    g6::Parameters p6{};
+    for (const auto& [name, v] : {std::pair<const char*, double>{"xi", 2.0}, {"lambda", 0.5}, {"omega", 2.0}, {"c", 1.0 / 3}, {"tan_alpha", 0.75}})
+        g6::set_parameter(p6, name, v);
+    const g6::Coefficients c6 = g6::coefficients(p6);
+    std::printf("order 6 theta(eta, tau) from coefficients:         %.3g evaluations/s\n",
                 rate(7, n, [&](long m) {
                     double s = 0;
                     for (long i = 0; i < m; ++i) s += g6::theta(c6, 0.1, 1e-6 * static_cast<double>(i));
+                    return s;
+                }));
+    std::printf("order 6 coefficients(p), all at once:              %.3g evaluations/s\n",
+                rate(3, 100, [&](long m) {
+                    double s = 0;
+                    for (long i = 0; i < m; ++i) s += g6::coefficients(p6).theta_cos[6][0];
                     return s;
                 }));
 
     using namespace bristlebot;
     auto model = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot.model"));
     DerivationOptions opts;
-    opts.order = 6;
-    Derivation d6;
-    const double derive6 = seconds(3, [&] { d6 = derive(model, ParameterPoint::parse(BRISTLEBOT_ORDER6_AT, *model), opts); });
-    std::size_t bytes = 0;
-    const double latex6 = seconds(5, [&] { bytes = latex_document(d6).size(); });
-    std::size_t cbytes = 0;
-    const double cpp6 = seconds(5, [&] { const CppCode c = cpp_code(d6, "bristlebot_order6"); cbytes = c.header.size() + c.source.size(); });
-    std::printf("order 6 at the point: derive %.3f s, LaTeX %.3f s (%zu bytes), C++ %.3f s (%zu bytes)\n", derive6, latex6, bytes,
-                cpp6, cbytes);
-    opts.order = 4;
-    Derivation d4;
-    const double derive4 = seconds(1, [&] { d4 = derive(model, ParameterPoint{}, opts); });
-    const double latex4 = seconds(3, [&] { bytes = latex_document(d4).size(); });
-    const double cpp4 = seconds(3, [&] { const CppCode c = cpp_code(d4, "bristlebot_order4"); cbytes = c.header.size() + c.source.size(); });
-    std::printf("order 4 symbolic:     derive %.3f s, LaTeX %.3f s (%zu bytes), C++ %.3f s (%zu bytes)\n", derive4, latex4, bytes,
-                cpp4, cbytes);
+    for (int K : {4, 6}) {
+        opts.order = K;
+        Derivation d;
+        const double derive_s = seconds(1, [&] { d = derive(model, ParameterPoint{}, opts); });
+        std::size_t bytes = 0, cbytes = 0;
+        const double latex_s = seconds(K == 6 ? 1 : 3, [&] { bytes = latex_document(d).size(); });
+        const double cpp_s = seconds(K == 6 ? 1 : 3, [&] {
+            const CppCode c = cpp_code(d, "bristlebot_order" + std::to_string(K));
+            cbytes = c.header.size() + c.source.size();
+        });
+        std::printf("order %d symbolic: derive %.3f s, LaTeX %.3f s (%zu bytes), C++ %.3f s (%zu bytes)\n", K, derive_s, latex_s,
+                    bytes, cpp_s, cbytes);
+    }
     return 0;
 }

@@ -16,9 +16,15 @@ else()
   message(STATUS "pdflatex/pdftoppm not found: LaTeX emitter tests disabled")
 endif()
 
+# --- committed reference outputs ---------------------------------------------
+find_program(DIFF diff)
+add_test(NAME emit_references
+         COMMAND ${CMAKE_COMMAND} -DBRISTLEBOT=$<TARGET_FILE:bristlebot> -DREFERENCE=${PROJECT_SOURCE_DIR}/derivations/reference
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/references -DDIFF=${DIFF} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_references.cmake)
+
 # --- generated C++ ----------------------------------------------------------
-# Orders 2 and 4 symbolic; order 6 at a rational point (symbolic order 6
-# takes minutes in the engine).
+# Orders 2 and 4 symbolic; order 6 at a rational point (order 6 symbolic
+# emits 21.6 MB of C++: see docs/benchmarks.md).
 set(BRISTLEBOT_ORDER6_AT "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3")
 set(generated_sources)
 set(generated_dirs)
@@ -46,6 +52,6 @@ target_compile_definitions(test_generated PRIVATE BRISTLEBOT_ORDER6_AT="${BRISTL
 add_test(NAME emit_cpp_generated COMMAND test_generated)
 
 # --- benchmark (not a test) -------------------------------------------------
-add_executable(bench_emit ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bench_emit.cpp)
+add_executable(bench_emit EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bench_emit.cpp)
 target_link_libraries(bench_emit PRIVATE bristlebot_generated bristlebot_engine)
-target_compile_definitions(bench_emit PRIVATE BRISTLEBOT_ORDER6_AT="${BRISTLEBOT_ORDER6_AT}")
+# Run by the `benchmark` target (tests/CMakeLists.txt).
