@@ -47,3 +47,6 @@ add_executable(bench_orbit_vs_series EXCLUDE_FROM_ALL bench/bench_orbit_vs_serie
 target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_numerics)
 add_dependencies(benchmark bench_orbit_vs_series)
 add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_orbit_vs_series)
+# The emitter benchmark (tests/emit): generated code speed, emission times.
+add_dependencies(benchmark bench_emit)
+add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_emit)
