@@ -60,12 +60,25 @@ struct Monomial {
     double hi, lo;
     unsigned char e[4];
 };
+inline dd dd_mul(dd a, dd b) {
+    const double p = a.hi * b.hi;
+    return quick_two_sum(p, product_error(a.hi, b.hi, p) + (a.hi * b.lo + a.lo * b.hi));
+}
+// The powers x_v^k are built once per call (as far as the terms need
+// them), so each term costs one double-double product per variable.
 double polynomial_dd(const Monomial* m, std::size_t n, const double* x) {
+    dd power[4][5];
+    int built[4];
+    for (std::size_t v = 0; v < 4; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }
     dd s{0.0, 0.0};
     for (std::size_t i = 0; i < n; ++i) {
         dd t{m[i].hi, m[i].lo};
-        for (std::size_t v = 0; v < 4; ++v)
-            for (int k = 0; k < m[i].e[v]; ++k) t = dd_mul_d(t, x[v]);
+        for (std::size_t v = 0; v < 4; ++v) {
+            const int e = m[i].e[v];
+            if (e == 0) continue;
+            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], x[v]);
+            t = dd_mul(t, power[v][e]);
+        }
         s = dd_add(s, t);
     }
     return s.hi + s.lo;

@@ -119,6 +119,7 @@ struct PolynomialTables {
     std::ostringstream text;
     int count = 0;
     std::size_t max_vars = 1;
+    unsigned max_exponent = 1;
 };
 
 // Emits straight-line code for expressions; every compound subexpression
@@ -358,7 +359,10 @@ private:
             const double hi = t.c.to_double();
             const numeric lo = t.c - numeric(cln::rational(cln::cl_DF(hi)));
             tables_.text << "    {" << literal(hi) << ", " << literal(lo.to_double()) << ", {";
-            for (std::size_t v = 0; v < t.e.size(); ++v) tables_.text << (v ? ", " : "") << t.e[v];
+            for (std::size_t v = 0; v < t.e.size(); ++v) {
+                tables_.text << (v ? ", " : "") << t.e[v];
+                tables_.max_exponent = std::max<unsigned>(tables_.max_exponent, static_cast<unsigned>(t.e[v]));
+            }
             tables_.text << "}},\n";
         }
         tables_.text << "};\n";
@@ -498,12 +502,24 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
       << "    return quick_two_sum(p, product_error(a.hi, b, p) + a.lo * b);\n}\n\n"
       << "// One term of a polynomial: coefficient hi + lo, exponents of the variables.\n"
       << "struct Monomial {\n    double hi, lo;\n    unsigned char e[" << tables.max_vars << "];\n};\n"
+      << "inline dd dd_mul(dd a, dd b) {\n"
+      << "    const double p = a.hi * b.hi;\n"
+      << "    return quick_two_sum(p, product_error(a.hi, b.hi, p) + (a.hi * b.lo + a.lo * b.hi));\n}\n"
+      << "// The powers x_v^k are built once per call (as far as the terms need\n"
+      << "// them), so each term costs one double-double product per variable.\n"
       << "double polynomial_dd(const Monomial* m, std::size_t n, const double* x) {\n"
+      << "    dd power[" << tables.max_vars << "][" << tables.max_exponent + 1 << "];\n"
+      << "    int built[" << tables.max_vars << "];\n"
+      << "    for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }\n"
       << "    dd s{0.0, 0.0};\n"
       << "    for (std::size_t i = 0; i < n; ++i) {\n"
       << "        dd t{m[i].hi, m[i].lo};\n"
-      << "        for (std::size_t v = 0; v < " << tables.max_vars << "; ++v)\n"
-      << "            for (int k = 0; k < m[i].e[v]; ++k) t = dd_mul_d(t, x[v]);\n"
+      << "        for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) {\n"
+      << "            const int e = m[i].e[v];\n"
+      << "            if (e == 0) continue;\n"
+      << "            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], x[v]);\n"
+      << "            t = dd_mul(t, power[v][e]);\n"
+      << "        }\n"
       << "        s = dd_add(s, t);\n"
       << "    }\n"
       << "    return s.hi + s.lo;\n}\n\n"
