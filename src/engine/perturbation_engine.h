@@ -108,7 +108,7 @@ private:
                     if (!Ring::is_zero(rhs[r]) && !Ring::is_zero(s.numerator[c][r])) x = x - s.numerator[c][r] * rhs[r];
                 if (Ring::is_zero(x)) continue;
                 const std::size_t f = static_cast<std::size_t>(layout.columns[c]);
-                const Elem value = x * s.inverse_denominator;
+                const Elem value = Ring::reduce(x * s.inverse_denominator);
                 functions_[f][j].at(k) = functions_[f][j][k] + value;
                 delta[f][j].at(k) = value;
             }

@@ -5,7 +5,8 @@
 //   add_mul_mirror(s, m, x, y, c) s += x*y, m += c ? x*conj(y) : conj(x)*y,
 //   times_ik_power(x, k, m)       x * (i k)^m, the Fourier image of d^m/dtau^m,
 //   constant(ex)                  a constant expression of the parameters,
-//   to_ex(x)                      back to an exact GiNaC expression.
+//   to_ex(x)                      back to an exact GiNaC expression,
+//   reduce(x)                     x in its cheapest equal form (after each solve).
 // The engine, TrigPoly and the harmonic solver are generic over this
 // concept, so the same derivation runs symbolically, exactly at a rational
 // point, in double precision or with CLN floats of any precision.
@@ -49,6 +50,10 @@ public:
     }
     Elem rational(long p, long q) const { return RationalFunction(cln::cl_RA(p) / cln::cl_RA(q), basis_.get()); }
     static GiNaC::ex to_ex(const Elem& x) { return x.canonical().to_ex(); }
+    // Each solved coefficient is cancelled against the basis factors once:
+    // later orders multiply it many times, and an uncancelled common factor
+    // would grow every product that uses it.
+    static Elem reduce(const Elem& x) { return x.canonical(); }
     static constexpr bool exact = true;
     DenominatorBasis& basis() const { return *basis_; }
     const GiNaC::exmap& values() const { return values_; }
@@ -78,6 +83,7 @@ public:
     Elem constant(const GiNaC::ex& e) const;
     Elem rational(long p, long q) const { return Elem::from_number(cln::cl_RA(p) / cln::cl_RA(q), *basis_); }
     static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x.to_number()); }
+    static Elem reduce(const Elem& x) { return x; }
     static constexpr bool exact = true;
     const GiNaC::exmap& values() const { return values_; }
 
@@ -118,6 +124,7 @@ public:
     Elem constant(const GiNaC::ex& e) const;
     Elem rational(long p, long q) const { return cln::cl_float(cln::cl_RA(p) / cln::cl_RA(q), cln::float_format(digits_)); }
     static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x); }
+    static Elem reduce(const Elem& x) { return x; }
     static constexpr bool exact = false;
     unsigned digits() const { return digits_; }
     const GiNaC::exmap& values() const { return values_; }
@@ -158,6 +165,7 @@ public:
     Elem constant(const GiNaC::ex& e) const;
     Elem rational(long p, long q) const { return static_cast<double>(p) / static_cast<double>(q); }
     static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x.real()) + GiNaC::I * GiNaC::numeric(x.imag()); }
+    static Elem reduce(const Elem& x) { return x; }
     static constexpr bool exact = false;
     const GiNaC::exmap& values() const { return values_; }
 
