@@ -40,7 +40,18 @@ expect_error "unknown route" "route" derive --order 2 --route sideways
 expect_error "route and model" "either --route or --model" derive --order 2 --route forced --model bristlebot
 expect_error "unwritable output" "cannot write" derive --order 1 --json /nonexistent-dir/x.json
 
-for cmd in "" derive; do
+expect_error "export without a format" "needs --latex FILE or --cpp DIR" export --order 2
+expect_error "export to a missing directory" "cannot write" export --order 2 --latex /nonexistent-dir/x.tex
+touch "$work/exists.tex"
+expect_error "export over an existing file" "exists" export --order 2 --latex "$work/exists.tex"
+if [ ! -s "$work/exists.tex" ] && [ -z "$(ls "$work" | grep -v -e '^exists.tex$' -e '^out$' -e '^err$')" ]; then
+  pass "refused export leaves the existing file untouched and no temporary file behind"
+else
+  fail "refused export changed files: $(ls "$work")"
+fi
+expect_error "export unknown option" "error" export --order 2 --pdf x.pdf
+
+for cmd in "" derive export verify sweep; do
   if "$bin" $cmd --help >"$work/help" 2>&1 && grep -q -- "--help" "$work/help"; then pass "bristlebot $cmd --help"; else fail "bristlebot $cmd --help"; fi
 done
 
