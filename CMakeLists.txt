@@ -41,8 +41,12 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
-add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp src/cli/sweep_command.cpp)
-target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical CLI11::CLI11)
+# Radius of convergence and Pade resummation (bristlebot radius, tests/radius).
+add_library(bristlebot_resum STATIC src/resum/coefficient_sequence.cpp src/resum/pade.cpp src/resum/radius_estimators.cpp src/resum/radius_report.cpp)
+target_link_libraries(bristlebot_resum PUBLIC bristlebot_engine)
+
+add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp src/cli/sweep_command.cpp src/cli/radius_command.cpp)
+target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical bristlebot_resum CLI11::CLI11)
 
 # Series vs integration (bristlebot verify); bristlebot_numerics is defined in tests/numerics.
 add_library(bristlebot_verify STATIC src/verify/convergence.cpp)

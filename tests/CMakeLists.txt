@@ -22,6 +22,7 @@ add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_
 add_subdirectory(numerics)
 add_subdirectory(emit)
 add_subdirectory(verify)
+add_subdirectory(radius)
 add_subdirectory(physical)
 
 add_executable(check_forced check/check_forced.cpp)

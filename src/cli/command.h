@@ -18,6 +18,7 @@ using Runner = std::function<int()>;
 Runner add_derive_command(CLI::App& app);
 Runner add_export_command(CLI::App& app);
 Runner add_verify_command(CLI::App& app);
+Runner add_radius_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 
 // Shared helpers.

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).", cli::add_export_command);
     add("verify", "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet multipliers.", cli::add_verify_command);
     add("sweep", "A physical robot (SI units): mean speed against motor frequency from the series and, with --simulate, the dimensional model; CSV and plots.", cli::add_sweep_command);
+    add("radius", "Estimate the radius of convergence in eta (root test, Domb-Sykes, Pade poles) at a numeric point.", cli::add_radius_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,57 @@
+// bristlebot radius: the radius of convergence in eta of the derived
+// series at a numeric parameter point (src/resum/radius_report.h).
+#include "cli/command.h"
+#include "resum/pade.h"
+#include "resum/radius_report.h"
+
+#include <iostream>
+
+namespace bristlebot::cli {
+
+namespace {
+struct RadiusOptions {
+    std::string order = "60";
+    std::string at = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
+    std::string model = "bristlebot";
+    std::string json;
+    unsigned digits = 50;
+    bool force = false;
+};
+}  // namespace
+
+Runner add_radius_command(CLI::App& app) {
+    auto o = std::make_shared<RadiusOptions>();
+    app.add_option("--order,-K", o->order, "Expansion order K (at least 22 for an even mean-velocity series)")->default_str("60");
+    app.add_option("--at", o->at, "Parameter values NAME=VALUE,... (every parameter needs a value)")
+        ->default_str("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3");
+    app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
+    app.add_option("--digits", o->digits, "Decimal digits of the CLN float ring the coefficients are derived in (0: complex double)")
+        ->default_str("50");
+    app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
+    app.add_flag("--force", o->force, "Overwrite an existing --json file");
+    return [o]() {
+        auto model = load_model(o->model);
+        const ParameterPoint point = ParameterPoint::parse(o->at, *model);
+        if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name + "' (--at)");
+        DerivationOptions opts;
+        opts.order = parse_order(o->order);
+        opts.reversal = false;
+        opts.ring = o->digits > 0 ? RingKind::Float : RingKind::Double;
+        opts.digits = o->digits;
+        const Derivation d = derive(model, point, opts);
+        resum::RadiusReport report;
+        try {
+            report = resum::analyse_radius(d);
+        } catch (const resum::PadeError& e) {
+            throw UsageError(e.what());
+        }
+        if (!o->json.empty()) {
+            write_output(o->json, resum::to_json(report).dump(1) + "\n", o->force);
+            if (o->json == "-") return 0;
+        }
+        std::cout << resum::format_table(report);
+        return 0;
+    };
+}
+
+}  // namespace bristlebot::cli
