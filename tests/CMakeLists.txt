@@ -19,6 +19,11 @@ add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE bristlebot_engine)
 add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_TERMINAL
   COMMENT "Engine benchmark (see docs/benchmarks.md)")
+# Numeric rings against K (issue 6): time, peak memory, growth exponents.
+add_executable(bench_radius EXCLUDE_FROM_ALL bench/bench_radius.cpp)
+target_link_libraries(bench_radius PRIVATE bristlebot_engine)
+add_dependencies(benchmark bench_radius)
+add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_radius)
 add_subdirectory(numerics)
 add_subdirectory(emit)
 add_subdirectory(verify)

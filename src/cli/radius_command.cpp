@@ -10,7 +10,7 @@ namespace bristlebot::cli {
 
 namespace {
 struct RadiusOptions {
-    std::string order = "60";
+    std::string order = "100";
     std::string at = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
     std::string model = "bristlebot";
     std::string json;
@@ -21,7 +21,7 @@ struct RadiusOptions {
 
 Runner add_radius_command(CLI::App& app) {
     auto o = std::make_shared<RadiusOptions>();
-    app.add_option("--order,-K", o->order, "Expansion order K (at least 22 for an even mean-velocity series)")->default_str("60");
+    app.add_option("--order,-K", o->order, "Expansion order K (at least 22 for an even mean-velocity series; 100 settles the Pade poles of the bristle-bot to ~0.2%)")->default_str("100");
     app.add_option("--at", o->at, "Parameter values NAME=VALUE,... (every parameter needs a value)")
         ->default_str("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3");
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");

@@ -7,3 +7,6 @@ foreach(case known_radius bristlebot)
 endforeach()
 add_test(NAME radius.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_radius.sh $<TARGET_FILE:bristlebot>)
 set_tests_properties(radius.cli PROPERTIES TIMEOUT 60)
+# Data of the figure in docs/radius.md: `cmake --build B --target radius_figure`.
+add_executable(radius_figure EXCLUDE_FROM_ALL radius_figure.cpp)
+target_link_libraries(radius_figure PRIVATE bristlebot_resum bristlebot_numerics)
