@@ -433,9 +433,10 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                 }
                 out << "$" << tex_name(name) << "_{" << j << "}(\\tau) = " << (expansion.empty() ? "0" : expansion) << "$";
                 if (lines.empty()) { out << ".\n\n"; continue; }
-                out << ", with\n\\begin{align*}\n";
-                for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
-                out << "\\end{align*}\n";
+                // One align* per coefficient: TeX keeps a whole align* in memory, and
+                // one block of all coefficients exceeds its capacity at K = 6.
+                out << ", with\n";
+                for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
             if (m.velocity && j < static_cast<int>(d.mean_velocity.size()) && !d.mean_velocity[j].is_zero()) {
                 out << "Mean velocity term: $\\langle " << tex_name(*m.velocity) << "_{" << j << "}\\rangle = "
@@ -458,9 +459,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                         lines.push_back(P.equation("(\\Theta_{" + std::to_string(k) + "})_{" + std::to_string(r + 1) +
                                                        std::to_string(c + 1) + "}",
                                                    M(r, c)));
-                out << "\\begin{align*}\n";
-                for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
-                out << "\\end{align*}\n";
+                for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
         }
         if (m.forcing && !d.rho.is_zero()) {
@@ -481,18 +480,13 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
             std::vector<std::string> lines;
             for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
                 if (!d.forcing_amplitude[j].is_zero()) lines.push_back(P.equation("r_{" + std::to_string(j) + "}", d.forcing_amplitude[j]));
-            if (!lines.empty()) {
-                out << "\\begin{align*}\n";
-                for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
-                out << "\\end{align*}\n";
-            }
+            for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             lines.clear();
             for (std::size_t j = 0; j < d.eta_of_r0.size(); ++j)
                 if (!d.eta_of_r0[j].is_zero()) lines.push_back(P.equation("a_{" + std::to_string(j) + "}", d.eta_of_r0[j]));
             if (!lines.empty()) {
-                out << "Reversion: $" << eta << " = \\sum_j a_j r_0^{j}$ with\n\\begin{align*}\n";
-                for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
-                out << "\\end{align*}\n";
+                out << "Reversion: $" << eta << " = \\sum_j a_j r_0^{j}$ with\n";
+                for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
         }
         if (m.reversal && !d.omega_inv.empty()) {
