@@ -114,8 +114,9 @@ public:
         }
         const cln::cl_R a = cln::realpart(x), c = cln::realpart(y);
         const cln::cl_R ac = a * c, bd = b * d, ad = a * d, bc = b * c;
-        sum = sum + cln::complex(ac - bd, ad + bc);
-        mirror = mirror + cln::complex(ac + bd, conj_second ? bc - ad : ad - bc);
+        // Componentwise, as CLN adds complex numbers, without the temporaries.
+        sum = cln::complex(cln::realpart(sum) + (ac - bd), cln::imagpart(sum) + (ad + bc));
+        mirror = cln::complex(cln::realpart(mirror) + (ac + bd), cln::imagpart(mirror) + (conj_second ? bc - ad : ad - bc));
     }
     static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
