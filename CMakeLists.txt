@@ -66,7 +66,7 @@ add_library(bristlebot_physical STATIC
 target_link_libraries(bristlebot_physical PUBLIC bristlebot_engine bristlebot_numerics Threads::Threads)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
-install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model DESTINATION share/bristlebot/derivations)
+install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model derivations/modulated_pole.model DESTINATION share/bristlebot/derivations)
 install(DIRECTORY derivations/robots DESTINATION share/bristlebot/derivations)
 
 enable_testing()
