@@ -1,5 +1,7 @@
 #include "engine/expression_graph.h"
 
+#include "emit/canonical_print.h"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -102,7 +104,9 @@ int ExpressionGraph::compile(const ex& e) {
     if (is_a<add>(e)) {
         GraphNode n{NodeOp::Add};
         ex constant = 0;
-        for (const ex& term : e) {
+        // Operands in canonical order, not GiNaC's hash order: floating rings
+        // then group sums and products the same way on every run.
+        for (const ex& term : canonical_operands(e)) {
             if (is_constant(term)) constant += term;
             else n.args.push_back(compile(term));
         }
@@ -112,7 +116,7 @@ int ExpressionGraph::compile(const ex& e) {
     if (is_a<mul>(e)) {
         ex constant = 1;
         int acc = -1;
-        for (const ex& factor : e) {
+        for (const ex& factor : canonical_operands(e)) {
             if (is_constant(factor)) {
                 constant *= factor;
                 continue;

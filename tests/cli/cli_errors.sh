@@ -61,6 +61,10 @@ if [ -s "$work/a.json" ] && cmp -s "$work/a.json" "$work/b.json"; then pass "sam
 "$bin" derive --order 3 --json "$work/c.json" 2>/dev/null
 "$bin" derive --order 3 --json "$work/d.json" 2>/dev/null
 if [ -s "$work/c.json" ] && cmp -s "$work/c.json" "$work/d.json"; then pass "same command twice gives byte-identical JSON (symbolic)"; else fail "JSON differs between runs (symbolic)"; fi
+# Floating rings: the graph is compiled in canonical operand order, so even
+# the rounding is the same on every run (GiNaC's own order follows ASLR).
+for run in 1 2 3; do "$bin" derive --order 40 --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3 --numeric --json "$work/n$run.json" 2>/dev/null; done
+if [ -s "$work/n1.json" ] && cmp -s "$work/n1.json" "$work/n2.json" && cmp -s "$work/n1.json" "$work/n3.json"; then pass "--numeric: three runs give byte-identical JSON"; else fail "--numeric JSON differs between runs"; fi
 # The JSON carries the documented keys and omega = 2 derived from xi/lambda.
 if python3 - "$work/a.json" <<'PY'
 import json, sys
