@@ -55,21 +55,30 @@ std::string power_string(const ex& base, const ex& expo) {
     return b + "^" + x;
 }
 
+// One factor of a product as base^expo, with a sum base of negative
+// leading sign negated (its sign moved into coeff) so that equal products
+// print equally. Numeric factors multiply into coeff; returns false then.
+bool split_factor(const ex& f, numeric& coeff, ex& base, ex& expo) {
+    if (is_a<numeric>(f)) {
+        coeff *= ex_to<numeric>(f);
+        return false;
+    }
+    base = f, expo = 1;
+    if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
+    const bool integer_power = is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer();
+    if (is_a<add>(base) && integer_power && sum_sign(base) < 0) {
+        base = expand(-base);
+        if (ex_to<numeric>(expo).is_odd()) coeff = -coeff;
+    }
+    return true;
+}
+
 std::string print_mul(const ex& e) {
     numeric coeff = 1;
     std::vector<std::string> factors;
     for (const ex& f : e) {
-        if (is_a<numeric>(f)) {
-            coeff *= ex_to<numeric>(f);
-            continue;
-        }
-        ex base = f, expo = 1;
-        if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
-        const bool integer_power = is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer();
-        if (is_a<add>(base) && integer_power && sum_sign(base) < 0) {
-            base = expand(-base);
-            if (ex_to<numeric>(expo).is_odd()) coeff = -coeff;
-        }
+        ex base, expo;
+        if (!split_factor(f, coeff, base, expo)) continue;
         factors.push_back(is_a<power>(f) ? power_string(base, expo)
                                          : (is_a<add>(base) ? "(" + print(base) + ")" : factor_string(base)));
     }
@@ -151,17 +160,8 @@ std::string latex_mul(const exvector& factors) {
     numeric coeff = 1;
     std::vector<std::string> num, den;
     for (const ex& f : factors) {
-        if (is_a<numeric>(f)) {
-            coeff *= ex_to<numeric>(f);
-            continue;
-        }
-        ex base = f, expo = 1;
-        if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
-        const bool integer_power = is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer();
-        if (is_a<add>(base) && integer_power && sum_sign(base) < 0) {
-            base = expand(-base);
-            if (ex_to<numeric>(expo).is_odd()) coeff = -coeff;
-        }
+        ex base, expo;
+        if (!split_factor(f, coeff, base, expo)) continue;
         if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative()) den.push_back(latex_power(base, -expo));
         else if (is_a<add>(base) && expo.is_equal(1)) num.push_back("\\left(" + latex(base) + "\\right)");
         else num.push_back(latex_power(base, expo));
