@@ -23,6 +23,27 @@ std::string decimal(double v) {
     return buf;
 }
 
+// The simplest fraction p/q within relative distance rel of v (continued
+// fraction convergents). The exact reversal run's cost grows with the size
+// of its rational inputs; a 17-digit decimal makes it ~2x slower than a
+// convergent with the same accuracy in double.
+std::string nearby_fraction(double v, double rel) {
+    const double x = std::fabs(v);
+    long long p0 = 0, q0 = 1, p1 = 1, q1 = 0;  // convergents p_{k-1}/q_{k-1}, p_k/q_k
+    double r = x;
+    for (int k = 0; k < 40; ++k) {
+        const double a = std::floor(r);
+        if (a > 1e15 || static_cast<double>(q1) * a > 1e15) break;
+        const long long ai = static_cast<long long>(a);
+        const long long p2 = ai * p1 + p0, q2 = ai * q1 + q0;
+        p0 = p1, q0 = q1, p1 = p2, q1 = q2;
+        if (std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) <= rel * x || r == a) break;
+        r = 1.0 / (r - a);
+    }
+    if (q1 == 0 || std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) > rel * x) return decimal(v);
+    return (v < 0 ? "-" : "") + std::to_string(p1) + "/" + std::to_string(q1);
+}
+
 double min_over_period(const Derivation& d, const std::string& name, double s) {
     const auto it = d.series.find(name);
     if (it == d.series.end()) return std::numeric_limits<double>::quiet_NaN();
@@ -83,8 +104,11 @@ ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_m
     r.eps = robot_eps(robot);
     const double c = r.eps / (r.r0 * r.r0);
     // omega symbolic, lambda at omega = 1: exact (symbolic-in-omega) run; order 6 gives delta_2, delta_4.
-    const std::string spec = "lambda=" + decimal(robot_lambda_at_unit_omega(robot)) +
-                             ",tan_alpha=" + decimal(std::tan(robot.alpha)) + ",c=" + decimal(c);
+    // Inputs within 1e-14 of the robot's values (far below the series' own
+    // truncation error), as small fractions: see nearby_fraction.
+    const std::string spec = "lambda=" + nearby_fraction(robot_lambda_at_unit_omega(robot), 1e-14) +
+                             ",tan_alpha=" + nearby_fraction(std::tan(robot.alpha), 1e-14) +
+                             ",c=" + nearby_fraction(c, 1e-14);
     const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
     DerivationOptions opt;
     opt.order = 6;
