@@ -38,9 +38,14 @@ std::shared_ptr<const Model> load_model(const std::string& path_or_name) {
 }
 
 int parse_order(const std::string& text) {
-    static const std::regex integer(R"(\d{1,4})");
+    static const std::regex integer(R"(\d+)");
     if (!std::regex_match(text, integer))
         throw UsageError("--order must be a non-negative integer (got '" + text + "')");
+    // Beyond this a run is impractical even in double (time grows like K^3.4,
+    // docs/benchmarks.md), so a typo gets an error instead of a hang.
+    constexpr int max_order = 2000;
+    if (text.size() > 4 || std::stoi(text) > max_order)
+        throw UsageError("--order " + text + " is too large (at most " + std::to_string(max_order) + ")");
     return std::stoi(text);
 }
 

@@ -29,6 +29,7 @@ expect_error "lambda <= 0" "lambda must be > 0" derive --order 2 --at lambda=-1
 expect_error "xi <= 0" "xi must be > 0" derive --order 2 --at xi=0
 expect_error "omega <= 0" "omega must be > 0" derive --order 2 --at omega=-1/2
 expect_error "negative order" "--order must be a non-negative integer" derive --order -1
+expect_error "huge order" "--order 100000 is too large" derive --order 100000
 expect_error "non-integer order" "--order must be a non-negative integer" derive --order 2.5
 expect_error "malformed number" "malformed number for xi" derive --order 2 --at xi=2..5
 expect_error "zero denominator" "zero denominator" derive --order 2 --at xi=1/0
