@@ -66,7 +66,7 @@ std::string convergence_plot_script(const verify::ConvergenceReport& r) {
     s.precision(10);
     s << "set title \"bristlebot verify, order K = " << r.order << " at " << r.point << "\" noenhanced\n"
       << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'eta'\nset ylabel 'error'\nset grid\n"
-      << "set key left top\n";
+      << "set key right bottom box opaque\n";
     std::string plots;
     int color = 1;
     for (const Curve& c : curves) {
