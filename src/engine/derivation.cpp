@@ -1,5 +1,7 @@
 #include "engine/derivation.h"
 
+#include "series/scoped_digits.h"
+
 #include "engine/derived_quantities.h"
 #include "engine/perturbation_engine.h"
 #include "series/rings.h"
@@ -234,14 +236,7 @@ ex Derivation::cos_coefficient(const std::string& name, int j, int k) const { re
 ex Derivation::sin_coefficient(const std::string& name, int j, int k) const { return lookup(*this, name, j, k, true); }
 
 double Derivation::value(const ex& e) const {
-    // evalf adds terms in GiNaC's storage order, which follows hash values
-    // (ASLR); at 17 digits the last bits then differ between runs. At 40
-    // digits the rounding to double is the same on every run.
-    struct DigitsGuard {
-        long saved = Digits;
-        DigitsGuard() { Digits = 40; }
-        ~DigitsGuard() { Digits = saved; }
-    } guard;
+    const ScopedDigits precision(ScopedDigits::for_double);  // see scoped_digits.h
     const ex v = e.subs(point.numeric_substitutions()).evalf();
     if (!is_a<numeric>(v)) throw std::runtime_error("expression is not numeric at this point");
     return ex_to<numeric>(v).real().to_double();

@@ -81,7 +81,9 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
                     throw UsageError("give either " + a.name + " or " + a.tan_symbol.get_name() + ", not both");
                 if (!(v > 0) || !(v < ex_to<numeric>(evalf(Pi / 2))))
                     throw UsageError(a.name + " must lie in (0, pi/2) radians (got " + str(v) + ")");
-                pt.numeric_[a.tan_symbol] = tan(v).evalf();
+                // Kept as tan(v), unevaluated: every evalf then evaluates it at
+                // its own precision (a 17-digit float here would limit --digits).
+                pt.numeric_[a.tan_symbol] = tan(v);
                 pt.entries_.push_back({name, v, "given"});
             } else if (name == a.tan_symbol.get_name()) {
                 known = true;

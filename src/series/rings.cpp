@@ -1,5 +1,9 @@
 #include "series/rings.h"
 
+#include "series/scoped_digits.h"
+
+#include <algorithm>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -27,16 +31,17 @@ ExactRing::Elem ExactRing::constant(const ex& e) const {
 }
 
 FloatRing::Elem FloatRing::constant(const ex& e) const {
-    const long saved = Digits;
-    Digits = digits_ + 10;
-    const numeric v = numeric_value(e, values_, false);
-    Digits = saved;
+    const numeric v = [&] {
+        const ScopedDigits precision(std::max<long>(static_cast<long>(digits_) + 10, ScopedDigits::for_double));
+        return numeric_value(e, values_, false);
+    }();
     const cln::float_format_t ff = cln::float_format(digits_);
     const cln::cl_N z = v.to_cl_N();
     return cln::complex(cln::cl_float(cln::realpart(z), ff), cln::cl_float(cln::imagpart(z), ff));
 }
 
 ComplexDoubleRing::Elem ComplexDoubleRing::constant(const ex& e) const {
+    const ScopedDigits precision(ScopedDigits::for_double);  // see scoped_digits.h
     const numeric v = numeric_value(e, values_, false);
     return Elem(v.real().to_double(), v.imag().to_double());
 }

@@ -1,5 +1,9 @@
 #include "verify/convergence.h"
 
+#include <cln/float.h>
+#include <cln/rational.h>
+#include <cln/dfloat.h>
+
 #include "emit/json_writer.h"
 #include "numerics/numeric_failure.h"
 
@@ -302,7 +306,10 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
         // The tuned n as a polynomial in eta with coefficients evaluated at omega.
         const auto& n_sym = dr.series.at("n");
         auto n_at = [&](double omega) {
-            const GiNaC::exmap sub{{omega_sym, GiNaC::numeric(omega)}};
+            // omega as the exact rational value of the double: a floating
+            // numeric here would make GiNaC evaluate in double precision, in
+            // its hash order, before Derivation::value rounds from 40 digits.
+            const GiNaC::exmap sub{{omega_sym, GiNaC::numeric(cln::rational(cln::cl_DF(omega)))}};
             return to_numeric(n_sym, ropt.order, [&](const GiNaC::ex& e) { return dr.value(e.subs(sub)); });
         };
         for (std::size_t i = 0; i < opt.etas.size(); ++i) {

@@ -68,8 +68,8 @@ for run in 1 2 3; do "$bin" derive --order 40 --at xi=2,lambda=1/2,tan_alpha=3/4
 if [ -s "$work/n1.json" ] && cmp -s "$work/n1.json" "$work/n2.json" && cmp -s "$work/n1.json" "$work/n3.json"; then pass "--numeric: three runs give byte-identical JSON"; else fail "--numeric JSON differs between runs"; fi
 # verify: numbers from exact expressions are rounded from 40 digits, so the
 # integration starts from the same doubles and the report is byte-identical.
-for run in 1 2 3; do "$bin" verify --order 2 --json "$work/v$run.json" >/dev/null 2>&1; done
-if [ -s "$work/v1.json" ] && cmp -s "$work/v1.json" "$work/v2.json" && cmp -s "$work/v1.json" "$work/v3.json"; then pass "verify --json: three runs give byte-identical reports"; else fail "verify --json differs between runs"; fi
+for run in 1 2 3 4 5; do "$bin" verify --order 2 --json "$work/v$run.json" >/dev/null 2>&1; done
+if [ -s "$work/v1.json" ] && cmp -s "$work/v1.json" "$work/v2.json" && cmp -s "$work/v1.json" "$work/v3.json" && cmp -s "$work/v1.json" "$work/v4.json" && cmp -s "$work/v1.json" "$work/v5.json"; then pass "verify --json: five runs give byte-identical reports"; else fail "verify --json differs between runs"; fi
 # The JSON carries the documented keys and omega = 2 derived from xi/lambda.
 if python3 - "$work/a.json" <<'PY'
 import json, sys
