@@ -31,6 +31,7 @@ add_library(bristlebot_engine STATIC
   src/check/residual_check.cpp
   src/emit/canonical_print.cpp
   src/emit/json_writer.cpp
+  src/emit/output_file.cpp
   src/emit/paper_errata.cpp
   src/emit/latex_document.cpp
   src/emit/cpp_code.cpp

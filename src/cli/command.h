@@ -3,6 +3,7 @@
 // line with exit status 2 (UsageError, EngineError, NumericFailure, ...).
 #pragma once
 
+#include "emit/output_file.h"
 #include "engine/derivation.h"
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,5 @@
 #include "cli/command.h"
+#include "emit/output_file.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -55,10 +56,9 @@ void write_output(const std::string& path, const std::string& text, bool force) 
         std::cout.flush();
         return;
     }
+    check_output_path(path, force);
     const fs::path target(path);
-    if (fs::exists(target) && !force) throw UsageError("output file " + path + " exists (use --force to overwrite)");
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir)) throw UsageError("cannot write " + path + ": directory " + dir.string() + " does not exist");
     const fs::path tmp = dir / ("." + target.filename().string() + ".tmp");
     {
         std::ofstream out(tmp, std::ios::binary);

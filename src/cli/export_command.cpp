@@ -52,12 +52,9 @@ Runner add_export_command(CLI::App& app) {
             }
             header = dir / (stem + ".h");
             source = dir / (stem + ".cpp");
-            if (!o->force)
-                for (const auto& p : {header, source})
-                    if (fs::exists(p)) throw UsageError(p.string() + " exists (use --force to overwrite)");
+            for (const auto& p : {header, source}) check_output_path(p.string(), o->force);
         }
-        if (!o->latex.empty() && o->latex != "-" && !o->force && fs::exists(o->latex))
-            throw UsageError(o->latex + " exists (use --force to overwrite)");
+        if (!o->latex.empty()) check_output_path(o->latex, o->force);
         auto model = load_model(o->model);
         DerivationOptions opts;
         opts.order = order;

@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 namespace bristlebot::cli {
@@ -105,8 +104,7 @@ Runner add_sweep_command(CLI::App& app) {
         opt.simulate = o->simulate;
         opt.threads = o->threads;
         opt.progress = isatty(fileno(stderr));
-        if (!o->csv.empty() && o->csv != "-" && std::ifstream(o->csv) && !o->force)
-            throw UsageError("output file " + o->csv + " exists (use --force to overwrite)");
+        if (!o->csv.empty()) check_output_path(o->csv, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
         const auto result = physical::run_sweep(load_model(o->model), robot, opt);
         if (!o->csv.empty()) write_output(o->csv, physical::sweep_csv(result), o->force);

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -119,11 +118,7 @@ Runner add_verify_command(CLI::App& app) {
         opts.reversal = !o->no_reversal;
         const ParameterPoint point = ParameterPoint::parse(o->at.empty() ? kDefaultPoint : o->at, *model);
         if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
-        if (!o->json.empty() && o->json != "-") {
-            // Fail early on an existing file rather than after the computation.
-            if (std::ifstream(o->json) && !o->force)
-                throw UsageError("output file " + o->json + " exists (use --force to overwrite)");
-        }
+        if (!o->json.empty()) check_output_path(o->json, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
         const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
         if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);

@@ -1,5 +1,7 @@
 #include "physical/gnuplot.h"
 
+#include "emit/output_file.h"
+
 #include "model/parameter_point.h"  // UsageError
 
 #include <cstdio>
@@ -21,10 +23,7 @@ std::string terminal_for(const std::string& path) {
 
 void check_plot_path(const std::string& path, bool force) {
     terminal_for(path);
-    const fs::path target(path);
-    if (fs::exists(target) && !force) throw UsageError("output file " + path + " exists (use --force to overwrite)");
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    if (!fs::is_directory(dir)) throw UsageError("cannot write " + path + ": directory " + dir.string() + " does not exist");
+    check_output_path(path, force);
 }
 
 void render_gnuplot(const std::string& script, const std::string& path, bool force) {
