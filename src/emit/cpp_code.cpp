@@ -1,5 +1,7 @@
 #include "emit/cpp_code.h"
 
+#include "series/scoped_digits.h"
+
 #include "emit/canonical_print.h"
 
 #include <cln/dfloat.h>
@@ -176,10 +178,10 @@ private:
 
     // A constant (sqrt(2), Pi - atan(3/4), ...): its value to 40 digits.
     static std::string constant(const ex& e) {
-        const long saved = Digits;
-        Digits = 40;
-        const ex v = e.evalf();
-        Digits = saved;
+        const ex v = [&] {
+            const ScopedDigits precision(40);
+            return e.evalf();
+        }();
         if (!is_a<numeric>(v)) throw std::runtime_error("C++ export: constant does not evaluate to a number");
         return literal(ex_to<numeric>(v));
     }

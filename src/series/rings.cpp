@@ -12,7 +12,10 @@ namespace bristlebot {
 using namespace GiNaC;
 
 namespace {
-numeric numeric_value(const ex& e, const exmap& values, bool exact) {
+// The value of a constant expression at the point, evaluated with `digits`
+// decimal digits when it is not exact (see scoped_digits.h).
+numeric numeric_value(const ex& e, const exmap& values, bool exact, long digits = ScopedDigits::for_double) {
+    const ScopedDigits precision(digits);
     ex v = e.subs(values);
     if (exact) v = normal(v);
     if (!exact || !is_a<numeric>(v)) v = v.evalf();
@@ -31,17 +34,14 @@ ExactRing::Elem ExactRing::constant(const ex& e) const {
 }
 
 FloatRing::Elem FloatRing::constant(const ex& e) const {
-    const numeric v = [&] {
-        const ScopedDigits precision(std::max<long>(static_cast<long>(digits_) + 10, ScopedDigits::for_double));
-        return numeric_value(e, values_, false);
-    }();
+    const numeric v =
+        numeric_value(e, values_, false, std::max<long>(static_cast<long>(digits_) + 10, ScopedDigits::for_double));
     const cln::float_format_t ff = cln::float_format(digits_);
     const cln::cl_N z = v.to_cl_N();
     return cln::complex(cln::cl_float(cln::realpart(z), ff), cln::cl_float(cln::imagpart(z), ff));
 }
 
 ComplexDoubleRing::Elem ComplexDoubleRing::constant(const ex& e) const {
-    const ScopedDigits precision(ScopedDigits::for_double);  // see scoped_digits.h
     const numeric v = numeric_value(e, values_, false);
     return Elem(v.real().to_double(), v.imag().to_double());
 }

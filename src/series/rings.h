@@ -25,14 +25,12 @@
 
 namespace bristlebot {
 
-// Exact rational functions of the symbolic parameters (those left free);
-// parameters given a value are substituted.
-class SymbolicRing {
-public:
-    using Elem = RationalFunction;
-    explicit SymbolicRing(GiNaC::exmap values = {})
-        : values_(std::move(values)), basis_(std::make_shared<DenominatorBasis>()) {}
-
+// The ring operations of an exact element type that provides them as its
+// own members (zero by default construction, is_zero, conj, +, *): shared by
+// SymbolicRing and ExactRing.
+template <class E>
+struct ExactElementOps {
+    using Elem = E;
     static Elem zero() { return Elem(); }
     static bool is_zero(const Elem& x) { return x.is_zero(); }
     static Elem conj(const Elem& x) { return x.conj(); }
@@ -41,6 +39,15 @@ public:
         sum = sum + x * y;
         mirror = mirror + (conj_second ? x * y.conj() : x.conj() * y);
     }
+};
+
+// Exact rational functions of the symbolic parameters (those left free);
+// parameters given a value are substituted.
+class SymbolicRing : public ExactElementOps<RationalFunction> {
+public:
+    explicit SymbolicRing(GiNaC::exmap values = {})
+        : values_(std::move(values)), basis_(std::make_shared<DenominatorBasis>()) {}
+
     static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
     static Elem times_ik_power(const Elem& x, long k, int m) {
         return x.times(cln::expt(cln::complex(0, k), m));
@@ -65,19 +72,10 @@ private:
 
 // Exact complex rationals: every parameter has a rational value. Elements
 // are ScaledGaussian (gcd-free); see scaled_gaussian.h.
-class ExactRing {
+class ExactRing : public ExactElementOps<ScaledGaussian> {
 public:
-    using Elem = ScaledGaussian;
     explicit ExactRing(GiNaC::exmap values) : values_(std::move(values)), basis_(std::make_shared<IntegerBasis>()) {}
 
-    static Elem zero() { return Elem(); }
-    static bool is_zero(const Elem& x) { return x.is_zero(); }
-    static Elem conj(const Elem& x) { return x.conj(); }
-    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
-    static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
-        sum = sum + x * y;
-        mirror = mirror + (conj_second ? x * y.conj() : x.conj() * y);
-    }
     static Elem real_part_times2(const Elem& x) { return x.real_part_times2(); }
     static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
     Elem constant(const GiNaC::ex& e) const;
