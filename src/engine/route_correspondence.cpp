@@ -67,7 +67,7 @@ PowerSeries RouteCorrespondence::in_eta(const std::vector<ex>& z, int k) const {
         // so after the shift by j >= 1 it is exact through eta^K.
         const PowerSeries factor = Q_.pow((j - k) / 2) * P_.pow(k) *
                                    evaluate_polynomial(zj, c_forced_symbol_, c_forced_);
-        total = total + PowerSeries(std::vector<ex>(&factor[0], &factor[0] + factor.order() + 1), K_).shifted(j);
+        total = total + PowerSeries(factor.coefficients(), K_).shifted(j);
     }
     return total.normalized();
 }

@@ -103,17 +103,6 @@ PowerSeries evaluate_polynomial(const ex& p, const symbol& x, const PowerSeries&
     return result;
 }
 
-PowerSeries PowerSeries::compose(const std::vector<ex>& coefficients, const PowerSeries& argument, const symbol& x,
-                                 const PowerSeries& value) {
-    const int N = std::min(argument.order(), value.order());
-    PowerSeries result(N), power = constant(1, N);
-    for (std::size_t j = 0; j < coefficients.size(); ++j) {
-        if (j > 0) power = power * argument;
-        if (!coefficients[j].is_zero()) result = result + evaluate_polynomial(coefficients[j], x, value) * power;
-    }
-    return result.normalized();
-}
-
 PowerSeries PowerSeries::normalized() const {
     PowerSeries r(*this);
     for (auto& x : r.a_) x = normal(x);

@@ -1,7 +1,7 @@
 // PowerSeries: a truncated power series a_0 + a_1 s + ... + a_N s^N in one
 // small parameter s, with exact GiNaC coefficients. Every operation keeps
 // the truncation order N of its operands (the smaller one), so products,
-// inverses and compositions are exact through s^N and never carry terms
+// inverses and powers are exact through s^N and never carry terms
 // beyond it. Used to compare the two routes through the engine, whose
 // small parameters (eta and r0) are themselves series in each other.
 #pragma once
@@ -23,6 +23,7 @@ public:
     static PowerSeries variable(int N);
 
     int order() const { return static_cast<int>(a_.size()) - 1; }
+    const std::vector<GiNaC::ex>& coefficients() const { return a_; }
     const GiNaC::ex& operator[](int j) const { return a_.at(static_cast<std::size_t>(j)); }
     GiNaC::ex& operator[](int j) { return a_.at(static_cast<std::size_t>(j)); }
 
@@ -38,11 +39,6 @@ public:
     PowerSeries shifted(int m) const;
     // a(s)/s^m; needs a_0 = ... = a_{m-1} = 0, loses m orders.
     PowerSeries divided_by_power(int m) const;
-    // Substitutes symbol x -> series value into every coefficient of
-    // sum_j coefficient_j(x) t^j with t -> argument; coefficient_j must be
-    // polynomial in x. Computes sum_j coefficient_j(value) * argument^j.
-    static PowerSeries compose(const std::vector<GiNaC::ex>& coefficients, const PowerSeries& argument,
-                               const GiNaC::symbol& x, const PowerSeries& value);
     // Each coefficient brought to canonical rational form (GiNaC normal).
     PowerSeries normalized() const;
 
