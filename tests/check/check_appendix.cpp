@@ -68,7 +68,7 @@ void equilibrium() {
 }
 
 // G0(theta, y, w): the equations solved for (theta'', w', n), linear in them.
-matrix jacobian_DG0() {
+matrix derive_DG0() {
     const ex Y = D("theta", 2), W = D("w", 1), N = D("n", 0);
     lst eqs;
     for (const ex& e : unperturbed_equations()) eqs.append(e == 0);
@@ -83,10 +83,16 @@ matrix jacobian_DG0() {
     return J;
 }
 
+// Derived once per process; every case below uses it.
+const matrix& jacobian_DG0() {
+    static const matrix J = derive_DG0();
+    return J;
+}
+
 void jacobian() {
     const ex a = a_coefficient(), xi = S("xi"), lambda = S("lambda");
     const matrix printed{{0, 1, 0}, {-a, -a * xi, -a * xi}, {0, -lambda, -lambda}};
-    const matrix J = jacobian_DG0();
+    const matrix& J = jacobian_DG0();
     bool ok = true;
     for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = 0; j < 3; ++j) ok = ok && same(J(i, j), printed(i, j));
@@ -94,7 +100,7 @@ void jacobian() {
 }
 
 ex characteristic_polynomial(const symbol& x) {
-    const matrix J = jacobian_DG0();
+    const matrix& J = jacobian_DG0();
     matrix M(3, 3);
     for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = 0; j < 3; ++j) M(i, j) = (i == j ? ex(x) : ex(0)) - J(i, j);
@@ -116,8 +122,8 @@ void characteristic() {
 
 void routh_hurwitz() {
     const symbol x("x");
-    const ex p = expand(numer_denom(characteristic_polynomial(x)).op(0));
-    const ex den = numer_denom(characteristic_polynomial(x)).op(1);
+    const ex nd = numer_denom(characteristic_polynomial(x));
+    const ex p = expand(nd.op(0)), den = nd.op(1);
     const ex p3 = p.coeff(x, 3) / den, p2 = p.coeff(x, 2) / den, p1 = p.coeff(x, 1) / den, p0 = p.coeff(x, 0) / den;
     verify(positive_by_form(p3) && positive_by_form(p2) && positive_by_form(p1) && positive_by_form(p0),
            "every coefficient of the characteristic polynomial is positive for xi, lambda, omega, tan(alpha) > 0");

@@ -6,6 +6,8 @@
 // exact-point ring with the symbolic derivation evaluated at the point.
 #include "check_util.h"
 
+#include "series/scoped_digits.h"
+
 #include "check/residual_check.h"
 
 #include <cmath>
@@ -124,10 +126,10 @@ void numeric_rings() {
                     const numeric scale = std::max(numeric(1), abs(ex_to<numeric>(e.evalf())));
                     const double rd = ex_to<numeric>(abs((d - e).evalf()) / scale).to_double();
                     worst_double = std::max(worst_double, rd);
-                    Digits = 80;
-                    const ex diff = abs((f - e).evalf()) / scale;
-                    Digits = 17;
-                    const numeric nd = ex_to<numeric>(diff.evalf());
+                    const numeric nd = [&] {
+                        const bristlebot::ScopedDigits precision(80);
+                        return ex_to<numeric>((abs((f - e).evalf()) / scale).evalf());
+                    }();
                     if (!nd.is_zero()) worst_float_log10 = std::max(worst_float_log10, ex_to<numeric>(log(nd).evalf()).to_double() / std::log(10.0));
                 }
     std::ostringstream wd;

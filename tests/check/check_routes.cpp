@@ -7,6 +7,7 @@
 #include "check_util.h"
 
 #include "engine/route_correspondence.h"
+#include "series/scoped_digits.h"
 
 #include <chrono>
 #include <cmath>
@@ -101,7 +102,7 @@ void reversal_amplitudes() {
     const ex omega = sym("omega"), c_tuned = sym("c"), c_forced = forced_model()->symbols().at("c");
     verify(tuned.omega_inv.size() == 5 && forced.omega_inv.size() == 5 && !tuned.omega_inv[4].is_zero(),
            "both routes give omega_inv through the 4th power of their amplitude at order 6");
-    Digits = 30;
+    const bristlebot::ScopedDigits precision(30);
     std::vector<double> etas{0.2, 0.1, 0.05}, gaps;
     for (const double eta_d : etas) {
         const numeric eta = ex_to<numeric>(numeric(eta_d).evalf());
