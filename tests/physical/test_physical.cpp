@@ -137,12 +137,16 @@ void physical_robot_agreement() {
     std::printf("toothbrush robot as specified (r0 = 0.154, eps = 0.0019): series vs simulation at 40, 60, 80, 100 Hz\n");
     const Robot r = load("toothbrush");
     const auto model = forced_model();
+    // The side of the reversal from the series' own Omega_inv, not a number
+    // copied from a run.
+    const double f_inv = predict_reversal(model, r).Omega_4 / (2 * M_PI);
+    check(f_inv > 60 && f_inv < 80, "the series' reversal " + num(f_inv) + " Hz lies between the sampled 60 and 80 Hz");
     for (double f : {40.0, 60.0, 80.0, 100.0}) {
         const double W = 2 * M_PI * f;
         const SeriesAtPoint ser = series_at(model, r, W, 6);
         const double v = simulate(r, W).vbar;
         const double e4 = std::abs(v - ser.vbar(4)), bound = 2 * std::abs(ser.vbar(6) - ser.vbar(4));
-        check(e4 <= bound && (v > 0) == (f < 70.48), "f=" + num(f) + " Hz: vbar_sim=" + num(v) + " m/s, |vbar_sim - vbar_4| = " +
+        check(e4 <= bound && (v > 0) == (f < f_inv), "f=" + num(f) + " Hz: vbar_sim=" + num(v) + " m/s, |vbar_sim - vbar_4| = " +
                                                          num(e4) + " <= 2 |vbar_6 - vbar_4| = " + num(bound) +
                                                          ", sign as predicted by the side of the reversal");
     }
