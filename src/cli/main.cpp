@@ -1,7 +1,7 @@
 // bristlebot: derive, export and verify perturbation series of the
 // bristle-bot model (and of other models written as .model files).
 #include "cli/command.h"
-#include "engine/perturbation_engine.h"
+#include "base/errors.h"
 
 #include <CLI/CLI.hpp>
 
@@ -38,10 +38,22 @@ int main(int argc, char** argv) {
         std::cerr << "bristlebot: error: " << e.what() << " (see bristlebot --help)\n";
         return 2;
     }
+    // The one place where failures become exit codes (src/base/errors.h).
     try {
         for (auto& [sub, run] : runners)
             if (sub->parsed()) return run();
+    } catch (const InternalError& e) {
+        std::cerr << "bristlebot: internal error (a bug; please report it): " << e.what() << "\n";
+        return 3;
+    } catch (const Error& e) {
+        std::cerr << "bristlebot: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "bristlebot: error: out of memory\n";
+        return 2;
     } catch (const std::exception& e) {
+        // Exceptions of the libraries (GiNaC, CLN, the standard library) that
+        // no layer translated: still one line and status 2, never a crash.
         std::cerr << "bristlebot: error: " << e.what() << "\n";
         return 2;
     }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "engine/graph_evaluator.h"
+#include "base/errors.h"
 #include "solve/harmonic_operator.h"
 
 #include <map>
@@ -17,10 +18,9 @@
 
 namespace bristlebot {
 
-class EngineError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+// Errors of the engine on a user's model (singular operator, zero-order
+// values that do not solve the model) are ModelErrors.
+using EngineError = ModelError;
 
 template <class Ring>
 class PerturbationEngine {

@@ -12,16 +12,12 @@
 
 #include <ginac/ginac.h>
 
-#include <stdexcept>
+#include "base/errors.h"
+
 #include <string>
 #include <vector>
 
 namespace bristlebot {
-
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 struct ParameterEntry {
     std::string name;

@@ -1,18 +1,9 @@
-// NumericFailure: the one exception type raised by the numerics layer when an
-// integration or a periodic-orbit solve cannot produce a trustworthy answer
-// (step-size underflow, non-finite state, loss of ground contact, exhausted
-// step/iteration/wall-time budget). The message names the cause and the
-// parameters of the system, so a failing sweep point can be reproduced.
+// NumericFailure (src/base/errors.h) is the one exception type raised by the
+// numerics layer when an integration or a periodic-orbit solve cannot produce
+// a trustworthy answer (step-size underflow, non-finite state, loss of ground
+// contact, exhausted step/iteration/wall-time budget). The message names the
+// cause and the parameters of the system, so a failing sweep point can be
+// reproduced.
 #pragma once
 
-#include <stdexcept>
-#include <string>
-
-namespace bristlebot {
-
-class NumericFailure : public std::runtime_error {
- public:
-  explicit NumericFailure(const std::string& what) : std::runtime_error(what) {}
-};
-
-}  // namespace bristlebot
+#include "base/errors.h"
