@@ -1,27 +1,32 @@
 # Exact algebraic checks of the engine (tests/check), the command line
 # (tests/cli), and the benchmarks (tests/bench, target `benchmark`).
+# Tests read the model and robot files of the source tree.
+add_compile_definitions(BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations")
+link_libraries(bristlebot_warnings)
+
+add_test(NAME architecture.layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 add_executable(check_paper check/check_paper.cpp)
-target_link_libraries(check_paper PRIVATE bristlebot_engine)
+target_link_libraries(check_paper PRIVATE bristlebot_check bristlebot_emit)
 foreach(case zero_order first_order second_order mean_velocity tuning_matrix forcing_first_order reversal self_check_symbolic)
-  add_test(NAME paper.${case} COMMAND check_paper ${case})
+  add_test(NAME paper.${case} COMMAND check_paper -tc=${case})
 endforeach()
 
 add_executable(check_residual check/check_residual.cpp)
-target_link_libraries(check_residual PRIVATE bristlebot_engine)
+target_link_libraries(check_residual PRIVATE bristlebot_check bristlebot_emit)
 foreach(case residual_point_a residual_point_b exact_values rings_agree parity reversion numeric_rings)
-  add_test(NAME engine.${case} COMMAND check_residual ${case})
+  add_test(NAME engine.${case} COMMAND check_residual -tc=${case})
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
 
 # `cmake --build build --target benchmark` runs the engine benchmark (tests/bench).
 add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE bristlebot_engine)
+target_link_libraries(bench_engine PRIVATE bristlebot_check bristlebot_emit)
 add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_TERMINAL
   COMMENT "Engine benchmark (see docs/benchmarks.md)")
 # Numeric rings against K (issue 6): time, peak memory, growth exponents.
 add_executable(bench_radius EXCLUDE_FROM_ALL bench/bench_radius.cpp)
-target_link_libraries(bench_radius PRIVATE bristlebot_engine)
+target_link_libraries(bench_radius PRIVATE bristlebot_check bristlebot_emit)
 add_dependencies(benchmark bench_radius)
 add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_radius)
 add_subdirectory(numerics)
@@ -31,21 +36,21 @@ add_subdirectory(radius)
 add_subdirectory(physical)
 
 add_executable(check_forced check/check_forced.cpp)
-target_link_libraries(check_forced PRIVATE bristlebot_engine)
+target_link_libraries(check_forced PRIVATE bristlebot_check bristlebot_emit)
 foreach(case residual routes_agree)
-  add_test(NAME forced.${case} COMMAND check_forced ${case})
+  add_test(NAME forced.${case} COMMAND check_forced -tc=${case})
 endforeach()
 
 add_executable(check_routes check/check_routes.cpp)
-target_link_libraries(check_routes PRIVATE bristlebot_engine)
+target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_emit)
 foreach(case eps_fixed_symbolic eps_fixed_point time_shift_symbolic time_shift_point reversal_amplitudes)
-  add_test(NAME routes.${case} COMMAND check_routes ${case})
+  add_test(NAME routes.${case} COMMAND check_routes -tc=${case})
 endforeach()
 
 add_executable(check_appendix check/check_appendix.cpp)
-target_link_libraries(check_appendix PRIVATE bristlebot_engine)
+target_link_libraries(check_appendix PRIVATE bristlebot_check bristlebot_emit)
 foreach(case equilibrium jacobian characteristic_polynomial routh_hurwitz engine_operator)
-  add_test(NAME appendix.${case} COMMAND check_appendix ${case})
+  add_test(NAME appendix.${case} COMMAND check_appendix -tc=${case})
 endforeach()
 
 # Issue 4's ratio: one periodic orbit against one evaluation of the generated series.
@@ -56,3 +61,8 @@ add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_orbit_vs_series)
 # The emitter benchmark (tests/emit): generated code speed, emission times.
 add_dependencies(benchmark bench_emit)
 add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_emit)
+
+# The installed library and CMake package, used by examples/cpp (issue 15).
+add_test(NAME install.consumer_project
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:bristlebot>)
+set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 300)

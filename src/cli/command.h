@@ -5,6 +5,7 @@
 
 #include "emit/output_file.h"
 #include "engine/derivation.h"
+#include "model/model_library.h"
 
 #include <CLI/CLI.hpp>
 
@@ -23,7 +24,6 @@ Runner add_radius_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 
 // Shared helpers.
-std::shared_ptr<const Model> load_model(const std::string& path_or_name);
 int parse_order(const std::string& text);
 // Writes text to path atomically (temporary file + rename); "-" is stdout.
 void write_output(const std::string& path, const std::string& text, bool force);

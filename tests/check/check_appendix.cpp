@@ -9,6 +9,7 @@
 //  - the engine's L(k) has det L(k) = const * p(ik), and p(ik) != 0 for every
 //    integer k, so each order's harmonic-balance problem has exactly one
 //    2pi-periodic solution (the Appendix's uniqueness for small r0).
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
 using namespace GiNaC;
@@ -168,10 +169,8 @@ void engine_operator() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return run(argc, argv, {{"equilibrium", equilibrium},
-                            {"jacobian", jacobian},
-                            {"characteristic_polynomial", characteristic},
-                            {"routh_hurwitz", routh_hurwitz},
-                            {"engine_operator", engine_operator}});
-}
+TEST_CASE("equilibrium") { equilibrium(); }
+TEST_CASE("jacobian") { jacobian(); }
+TEST_CASE("characteristic_polynomial") { characteristic(); }
+TEST_CASE("routh_hurwitz") { routh_hurwitz(); }
+TEST_CASE("engine_operator") { engine_operator(); }

@@ -4,6 +4,7 @@
 // series composed with eta(r0), coefficient by coefficient, exactly.
 // (With c != 0 the routes order eps differently, eps = c eta^2 vs c r0^2;
 // that comparison needs the eps re-expansion of issue 7 and is not here.)
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
 #include "check/residual_check.h"
@@ -48,4 +49,5 @@ void routes_agree() {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc, argv, {{"residual", residual}, {"routes_agree", routes_agree}}); }
+TEST_CASE("residual") { residual(); }
+TEST_CASE("routes_agree") { routes_agree(); }

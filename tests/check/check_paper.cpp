@@ -3,6 +3,7 @@
 // labels in the case names); where the paper and the engine differ the
 // case shows both and decides with an independent test (the residual
 // check, or the defining property of the quantity). See docs/errata.md.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
 #include "check/residual_check.h"
@@ -132,14 +133,11 @@ void self_check_symbolic() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return run(argc, argv,
-               {{"zero_order", zero_order},
-                {"first_order", first_order},
-                {"second_order", second_order},
-                {"mean_velocity", mean_velocity},
-                {"tuning_matrix", tuning_matrix},
-                {"forcing_first_order", forcing_first_order},
-                {"reversal", reversal},
-                {"self_check_symbolic", self_check_symbolic}});
-}
+TEST_CASE("zero_order") { zero_order(); }
+TEST_CASE("first_order") { first_order(); }
+TEST_CASE("second_order") { second_order(); }
+TEST_CASE("mean_velocity") { mean_velocity(); }
+TEST_CASE("tuning_matrix") { tuning_matrix(); }
+TEST_CASE("forcing_first_order") { forcing_first_order(); }
+TEST_CASE("reversal") { reversal(); }
+TEST_CASE("self_check_symbolic") { self_check_symbolic(); }

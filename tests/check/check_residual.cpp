@@ -4,6 +4,7 @@
 // exactly through order K, and the tuned force has no harmonic >= 2.
 // Also: exact rational values at fixed points, and agreement of the
 // exact-point ring with the symbolic derivation evaluated at the point.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
 #include "series/scoped_digits.h"
@@ -141,13 +142,10 @@ void numeric_rings() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return run(argc, argv,
-               {{"residual_point_a", residual_point_a},
-                {"residual_point_b", residual_point_b},
-                {"exact_values", exact_values},
-                {"rings_agree", rings_agree},
-                {"parity", parity},
-                {"reversion", reversion},
-                {"numeric_rings", numeric_rings}});
-}
+TEST_CASE("residual_point_a") { residual_point_a(); }
+TEST_CASE("residual_point_b") { residual_point_b(); }
+TEST_CASE("exact_values") { exact_values(); }
+TEST_CASE("rings_agree") { rings_agree(); }
+TEST_CASE("parity") { parity(); }
+TEST_CASE("reversion") { reversion(); }
+TEST_CASE("numeric_rings") { numeric_rings(); }

@@ -4,6 +4,7 @@
 // fixed (c' r0^2 = c eta^2). src/engine/route_correspondence.h writes the
 // forced route's series in eta; here they must equal the tuned route's
 // coefficient by coefficient, exactly.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
 #include "engine/route_correspondence.h"
@@ -127,10 +128,8 @@ void reversal_amplitudes() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return run(argc, argv, {{"eps_fixed_symbolic", eps_fixed_symbolic},
-                            {"eps_fixed_point", eps_fixed_point},
-                            {"time_shift_symbolic", time_shift_symbolic},
-                            {"time_shift_point", time_shift_point},
-                            {"reversal_amplitudes", reversal_amplitudes}});
-}
+TEST_CASE("eps_fixed_symbolic") { eps_fixed_symbolic(); }
+TEST_CASE("eps_fixed_point") { eps_fixed_point(); }
+TEST_CASE("time_shift_symbolic") { time_shift_symbolic(); }
+TEST_CASE("time_shift_point") { time_shift_point(); }
+TEST_CASE("reversal_amplitudes") { reversal_amplitudes(); }

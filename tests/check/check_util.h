@@ -1,26 +1,23 @@
-// Helpers for the exact algebraic checks: each check prints what it
-// verifies and whether it held; a failed check makes the program exit 1.
+// Helpers for the exact algebraic checks (doctest): each check prints what
+// it verifies and is a doctest assertion, so a failed one fails its case.
 #pragma once
 
 #include "engine/derivation.h"
 #include "emit/json_writer.h"
 
+#include <doctest/doctest.h>
 #include <ginac/ginac.h>
 
 #include <cstdlib>
-#include <functional>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 
 namespace check {
 
-inline int failures = 0;
-
 inline void verify(bool ok, const std::string& what, const std::string& detail = "") {
-    std::cout << (ok ? "PASS: " : "FAIL: ") << what << (detail.empty() || ok ? "" : "\n      " + detail) << "\n";
-    if (!ok) ++failures;
+    std::cout << (ok ? "PASS: " : "FAIL: ") << what << "\n";
+    CHECK_MESSAGE(ok, what << (detail.empty() ? "" : "\n      " + detail));
 }
 
 // Exact equality of two expressions (as rational functions).
@@ -60,27 +57,5 @@ inline bristlebot::Derivation derive_forced(int K, const std::string& at, bool r
 
 // Symbols of the bristle-bot model by name.
 inline GiNaC::ex sym(const std::string& name) { return bristlebot_model()->symbols().at(name); }
-
-// Runs the named case from argv[1] (or all), returns the exit status.
-inline int run(int argc, char** argv, const std::map<std::string, std::function<void()>>& cases) {
-    const std::string only = argc > 1 ? argv[1] : "";
-    bool found = false;
-    for (const auto& [name, body] : cases) {
-        if (!only.empty() && name != only) continue;
-        found = true;
-        std::cout << "== " << name << "\n";
-        try {
-            body();
-        } catch (const std::exception& e) {
-            verify(false, name + " threw", e.what());
-        }
-    }
-    if (!found) {
-        std::cerr << "no check named " << only << "\n";
-        return 2;
-    }
-    std::cout << (failures ? "FAILED" : "OK") << "\n";
-    return failures ? 1 : 0;
-}
 
 }  // namespace check

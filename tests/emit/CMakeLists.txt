@@ -47,11 +47,11 @@ add_library(bristlebot_generated STATIC ${generated_sources})
 target_include_directories(bristlebot_generated PUBLIC ${generated_dirs})
 
 add_executable(test_generated test_generated.cpp)
-target_link_libraries(test_generated PRIVATE bristlebot_generated bristlebot_engine)
+target_link_libraries(test_generated PRIVATE bristlebot_generated bristlebot_emit)
 target_compile_definitions(test_generated PRIVATE BRISTLEBOT_ORDER6_AT="${BRISTLEBOT_ORDER6_AT}")
 add_test(NAME emit_cpp_generated COMMAND test_generated)
 
 # --- benchmark (not a test) -------------------------------------------------
 add_executable(bench_emit EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bench_emit.cpp)
-target_link_libraries(bench_emit PRIVATE bristlebot_generated bristlebot_engine)
+target_link_libraries(bench_emit PRIVATE bristlebot_generated bristlebot_emit)
 # Run by the `benchmark` target (tests/CMakeLists.txt).

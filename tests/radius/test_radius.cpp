@@ -9,6 +9,9 @@
 //                 grows, and at eta = 0.9 R the diagonal Pade approximant of
 //                 mean(w) is at least as accurate as the truncated series of the
 //                 same order.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
 #include "engine/derivation.h"
 #include "numerics/ode_systems.h"
 #include "numerics/periodic_orbit.h"
@@ -17,9 +20,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 
@@ -27,11 +28,9 @@ using namespace bristlebot;
 
 namespace {
 
-int failures = 0;
-
 void verify(bool ok, const std::string& what) {
     std::cout << (ok ? "PASS: " : "FAIL: ") << what << "\n";
-    if (!ok) ++failures;
+    CHECK_MESSAGE(ok, what);
 }
 
 std::string num(double v, const char* f = "%.6g") {
@@ -126,18 +125,5 @@ void bristle_bot() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    const std::map<std::string, std::function<void()>> cases{{"known_radius", known_radius}, {"bristlebot", bristle_bot}};
-    const std::string only = argc > 1 ? argv[1] : "";
-    for (const auto& [name, body] : cases) {
-        if (!only.empty() && only != name) continue;
-        std::cout << "== " << name << "\n";
-        try {
-            body();
-        } catch (const std::exception& e) {
-            verify(false, name + " threw: " + e.what());
-        }
-    }
-    std::cout << (failures ? "FAILED" : "OK") << "\n";
-    return failures ? 1 : 0;
-}
+TEST_CASE("known_radius") { known_radius(); }
+TEST_CASE("bristlebot") { bristle_bot(); }

@@ -1,7 +1,7 @@
 # Series vs direct integration (src/verify, `bristlebot verify`). Each case
 # takes well under a second (engine in exact arithmetic, one orbit ~0.2-1 ms).
-add_executable(verify_test_convergence test_convergence.cpp ${PROJECT_SOURCE_DIR}/src/cli/common.cpp)
-target_link_libraries(verify_test_convergence PRIVATE bristlebot_verify CLI11::CLI11)
+add_executable(verify_test_convergence test_convergence.cpp)
+target_link_libraries(verify_test_convergence PRIVATE bristlebot_verify)
 foreach(K 1 2 3 4 6)
   add_test(NAME verify_order_${K} COMMAND verify_test_convergence ${K} reversal)
   set_tests_properties(verify_order_${K} PROPERTIES TIMEOUT 60)

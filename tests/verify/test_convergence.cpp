@@ -4,7 +4,7 @@
 // integration error, Floquet multipliers, and with "reversal" the reversal
 // frequency. Usage: test_convergence K [reversal]
 // Every check prints PASS/FAIL with its numbers; exit status = failures > 0.
-#include "cli/command.h"
+#include "model/model_library.h"
 #include "verify/convergence.h"
 
 #include <cmath>
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     const bool reversal = argc > 2 && std::string(argv[2]) == "reversal";
     try {
         // An explicit path: a bare name would pick up a file called "bristlebot" in the cwd.
-        auto model = cli::load_model(std::string(BRISTLEBOT_DERIVATIONS_DIR) + "/bristlebot.model");
+        auto model = load_model(std::string(BRISTLEBOT_DERIVATIONS_DIR) + "/bristlebot.model");
         const ParameterPoint point = ParameterPoint::parse("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", *model);
         verify::ConvergenceOptions opt;
         opt.order = K;

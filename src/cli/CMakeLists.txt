@@ -1,0 +1,4 @@
+# The bristlebot program.
+add_executable(bristlebot main.cpp common.cpp derive_command.cpp export_command.cpp verify_command.cpp sweep_command.cpp radius_command.cpp)
+target_link_libraries(bristlebot PRIVATE bristlebot_verify bristlebot_physical bristlebot_resum CLI11::CLI11 bristlebot_warnings)
+install(TARGETS bristlebot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,5 @@
+# Order-by-order expansion of a model; the exact Derivation and derived quantities.
+bristlebot_stage(engine
+  SOURCES expression_graph.cpp derivation.cpp derived_quantities.cpp route_correspondence.cpp
+    ../emit/canonical_print.cpp  # TRANSITIONAL: moves below the engine this session
+  DEPENDS solve)
