@@ -29,7 +29,7 @@ add_library(bristlebot_engine STATIC
   src/engine/derived_quantities.cpp
   src/engine/route_correspondence.cpp
   src/check/residual_check.cpp
-  src/emit/canonical_print.cpp
+  src/model/canonical_print.cpp
   src/emit/json_writer.cpp
   src/emit/output_file.cpp
   src/emit/paper_errata.cpp

@@ -2,6 +2,7 @@
 
 #include "engine/expression_graph.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace bristlebot {
@@ -48,16 +49,27 @@ public:
             for (long i = 0; i < ex_to<numeric>(e.op(1)).to_long(); ++i) prod = cut(prod * base);
             return prod;
         }
-        if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) {
+        if (is_a<power>(e) || is_ex_the_function(e, sin) || is_ex_the_function(e, cos) || is_ex_the_function(e, exp) ||
+            is_ex_the_function(e, log)) {
+            // f(x0 + s) = sum_n f^(n)(x0) s^n / n!, s = x - x0 = O(small): K
+            // terms suffice. The derivatives are GiNaC's, of f(t) at t = x0.
             const ex x = (*this)(e.op(0));
-            if (!x.subs(small_ == 0).is_zero()) return e;  // constant argument
-            // Taylor polynomial: x = O(small), so K terms suffice.
-            const bool sine = is_ex_the_function(e, sin);
-            ex sum = 0, term = 1;
-            for (int i = 0; i <= K_; ++i) {
-                if (i > 0) term = cut(term * x) / i;
-                if (sine && i % 2 == 1) sum += ((i / 2) % 2 ? -1 : 1) * term;
-                if (!sine && i % 2 == 0) sum += ((i / 2) % 2 ? -1 : 1) * term;
+            const ex x0 = x.subs(small_ == 0);
+            const ex s = expand(x - x0);
+            const symbol t("t");
+            ex f = is_a<power>(e) ? pow(t, e.op(1)) : is_ex_the_function(e, sin) ? sin(t)
+                                                   : is_ex_the_function(e, cos) ? cos(t)
+                                                   : is_ex_the_function(e, exp) ? exp(t) : log(t);
+            if (s.is_zero()) return f.subs(t == x0);
+            ex sum = 0, power = 1;
+            numeric factorial = 1;
+            for (int n = 0; n <= K_; ++n) {
+                if (n > 0) {
+                    power = cut(power * s);
+                    factorial *= n;
+                    f = f.diff(t);
+                }
+                sum += f.subs(t == x0) / factorial * power;
             }
             return cut(sum);
         }
@@ -83,31 +95,57 @@ ResidualReport check_residual(const Derivation& d) {
     const symbol z("z");
     const std::size_t K = static_cast<std::size_t>(d.order);
     exmap series_of;
-    for (const auto& f : m.functions) {
-        ex x = laurent(d.series.at(f.name), m.small, z, K);
+    for (const auto& f : m.functions()) {
+        ex x = laurent(d.series.at(f.name), m.small(), z, K);
         for (int deriv = 0; deriv <= std::max(2, m.max_derivative(f.name)); ++deriv) {
             series_of[m.derivative_symbol(f.name, deriv)] = x;
             x = d_dtau(x, z);
         }
     }
+    // Exact rings: every coefficient must vanish exactly. Floating rings (the
+    // engine checks each order against a sound rounding bound itself): a
+    // residual counts as zero when it is below tol * (1 + the largest
+    // coefficient of the series), tol = 2^-30 in double, 10^(10 - digits)
+    // with CLN floats, a loose bound that still catches any wrong term.
+    const bool floating = d.ring.rfind("complex<double>", 0) == 0 || d.ring.rfind("cln-float", 0) == 0;
+    double tolerance = 0;
+    if (floating) {
+        double largest = 0;
+        for (const auto& [name, orders] : d.series)
+            for (const auto& list : orders)
+                for (const Harmonic& h : list)
+                    for (const ex& c : {h.cos, h.sin}) {
+                        const ex v = c.evalf();
+                        if (is_a<numeric>(v)) largest = std::max(largest, abs(ex_to<numeric>(v)).to_double());
+                    }
+        double tol = std::ldexp(1.0, -30);
+        if (d.ring.rfind("cln-float(", 0) == 0)
+            tol = std::max(std::pow(10.0, 10.0 - std::stod(d.ring.substr(10))), 1e-300);
+        tolerance = tol * (1 + largest);
+    }
+    auto is_zero = [&](const ex& c) {
+        if (!floating) return normal(c).is_zero();
+        const ex v = c.evalf();
+        return is_a<numeric>(v) && abs(ex_to<numeric>(v)).to_double() <= tolerance;
+    };
     ResidualReport report;
     auto check = [&](const ex& model_expr, const std::string& what, int min_harmonic) {
         if (!report.ok) return;
         // Explicit forcing harmonics sin(k tau), cos(k tau) in terms of z as well.
         exmap harmonics;
-        harmonics[sin(m.tau)] = (z - pow(z, -1)) / (2 * I);
-        harmonics[cos(m.tau)] = (z + pow(z, -1)) / 2;
-        harmonics[sin(wild(0) * m.tau)] = (pow(z, wild(0)) - pow(z, -wild(0))) / (2 * I);
-        harmonics[cos(wild(0) * m.tau)] = (pow(z, wild(0)) + pow(z, -wild(0))) / 2;
+        harmonics[sin(m.tau())] = (z - pow(z, -1)) / (2 * I);
+        harmonics[cos(m.tau())] = (z + pow(z, -1)) / 2;
+        harmonics[sin(wild(0) * m.tau())] = (pow(z, wild(0)) - pow(z, -wild(0))) / (2 * I);
+        harmonics[cos(wild(0) * m.tau())] = (pow(z, wild(0)) + pow(z, -wild(0))) / 2;
         const ex e = model_expr.subs(harmonics, subs_options::algebraic).subs(d.point.substitutions()).subs(series_of);
-        const ex s = Truncated(m.small, K)(e);
+        const ex s = Truncated(m.small(), K)(e);
         for (std::size_t j = 0; j <= K; ++j) {
-            const ex c = expand(s.coeff(m.small, static_cast<int>(j)));
+            const ex c = expand(s.coeff(m.small(), static_cast<int>(j)));
             ++report.checked_orders;
             const int top = c.degree(z), bottom = c.ldegree(z);
             for (int k = bottom; k <= top; ++k) {
                 if (std::abs(k) < min_harmonic) continue;
-                if (!normal(c.coeff(z, k)).is_zero()) {
+                if (!is_zero(c.coeff(z, k))) {
                     std::ostringstream msg;
                     msg << what << " has a nonzero coefficient at order " << j << ", harmonic " << k << ": "
                         << normal(c.coeff(z, k));
@@ -118,9 +156,9 @@ ResidualReport check_residual(const Derivation& d) {
             }
         }
     };
-    for (std::size_t i = 0; i < m.equations.size(); ++i)
+    for (std::size_t i = 0; i < m.equations().size(); ++i)
         check(graph.equation_expression(i), "equation " + std::to_string(i + 1), 0);
-    for (const auto& t : m.tunings) check(graph.output_expression(t.output), "tuned output " + t.output, t.min_harmonic);
+    for (const auto& t : m.tunings()) check(graph.output_expression(t.output), "tuned output " + t.output, t.min_harmonic);
     return report;
 }
 

@@ -37,17 +37,17 @@ std::string brief(const GiNaC::ex& e) {
 
 void print_summary(const Derivation& d, const ResidualReport* check, std::ostream& out) {
     const Model& m = *d.model;
-    const std::string eta = m.small.get_name();
-    out << "model      " << m.name << ": " << m.title << "\n";
+    const std::string eta = m.small().get_name();
+    out << "model      " << m.name() << ": " << m.title() << "\n";
     out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", "
         << std::fixed << std::setprecision(3) << d.seconds << " s)\n";
     out << "parameters ";
     bool first = true;
-    for (const auto& p : m.parameters) {
+    for (const auto& p : m.parameters()) {
         out << (first ? "" : ", ") << p.name << " = " << exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions()));
         first = false;
     }
-    for (const auto& a : m.angles) out << ", " << a.tan_symbol.get_name() << " = "
+    for (const auto& a : m.angles()) out << ", " << a.tan_symbol.get_name() << " = "
                                        << exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions()));
     out << "\n";
     const bool values = d.point.all_numeric();
@@ -56,19 +56,19 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
         if (values) out << "  = " << std::setprecision(12) << std::defaultfloat << d.value(e);
         out << "\n";
     };
-    if (m.velocity) {
-        out << "mean velocity (mean of " << *m.velocity << "_j" << (m.forcing ? "; j = 2 is the paper's w*" : "") << "):\n";
+    if (m.velocity()) {
+        out << "mean velocity (mean of " << *m.velocity() << "_j" << (m.forcing() ? "; j = 2 is the paper's w*" : "") << "):\n";
         for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
-            if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
+            if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity() + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
     }
-    if (!d.omega_inv.empty() && m.reversal) {
-        out << "reversal   " << m.reversal->parameter << "_inv = sum " << eta << "^p delta_p (with "
-            << m.reversal->eliminated << " = " << exact_string(m.reversal->elimination) << "):\n";
+    if (!d.omega_inv.empty() && m.reversal()) {
+        out << "reversal   " << m.reversal()->parameter << "_inv = sum " << eta << "^p delta_p (with "
+            << m.reversal()->eliminated << " = " << exact_string(m.reversal()->elimination) << "):\n";
         for (std::size_t p = 0; p < d.omega_inv.size(); ++p)
             if (!d.omega_inv[p].is_zero()) show("delta_" + std::to_string(p), d.omega_inv[p]);
     }
-    if (m.forcing && !d.rho.is_zero()) {
-        out << "forcing    first harmonic of " << *m.forcing << " = " << exact_string(m.forcing_scale) << " * r0, r0 = sum r_j "
+    if (m.forcing() && !d.rho.is_zero()) {
+        out << "forcing    first harmonic of " << *m.forcing() << " = " << exact_string(m.forcing_scale()) << " * r0, r0 = sum r_j "
             << eta << "^j:\n";
         for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
             if (!d.forcing_amplitude[j].is_zero()) show("r_" + std::to_string(j), d.forcing_amplitude[j]);

@@ -32,7 +32,7 @@ Runner add_radius_command(CLI::App& app) {
     return [o]() {
         auto model = load_model(o->model);
         const ParameterPoint point = ParameterPoint::parse(o->at, *model);
-        if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name + "' (--at)");
+        if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name() + "' (--at)");
         DerivationOptions opts;
         opts.order = parse_order(o->order);
         opts.reversal = false;

@@ -1,6 +1,6 @@
 #include "emit/json_writer.h"
 
-#include "emit/canonical_print.h"
+#include "model/canonical_print.h"
 
 #include <sstream>
 
@@ -49,13 +49,13 @@ json exact_list(const Derivation& d, const std::vector<ex>& values, bool with_va
 json to_json(const Derivation& d) {
     const bool numeric_point = d.point.all_numeric();
     json j;
-    j["model"] = d.model->name;
+    j["model"] = d.model->name();
     j["order"] = d.order;
     // Every series below is indexed by the power of this parameter (eta on
     // the tuned route, r0 on the forced route).
-    j["small_parameter"] = d.model->small.get_name();
+    j["small_parameter"] = d.model->small().get_name();
     json params = json::object();
-    for (const auto& p : d.model->parameters) {
+    for (const auto& p : d.model->parameters()) {
         json e;
         const ex v = ex(p.symbol).subs(d.point.substitutions());
         e["exact"] = exact_string(v);
@@ -65,7 +65,7 @@ json to_json(const Derivation& d) {
             if (entry.name == p.name) e["origin"] = entry.origin;
         params[p.name] = e;
     }
-    for (const auto& a : d.model->angles) {
+    for (const auto& a : d.model->angles()) {
         for (const auto& entry : d.point.entries())
             if (entry.name == a.name) params[a.name] = json{{"exact", exact_string(entry.value)}, {"value", ex_to<numeric>(entry.value.evalf()).to_double()}, {"origin", "given"}};
         json e;
@@ -85,7 +85,7 @@ json to_json(const Derivation& d) {
     // A model with a forcing output (the tuned route) also gives the force
     // amplitude r0 as a series in its small parameter and the reversion;
     // on the forced route r0 is the small parameter itself.
-    if (!d.model->forcing) return j;
+    if (!d.model->forcing()) return j;
     j["forcing_amplitude"] = exact_list(d, d.forcing_amplitude, numeric_point);
     j["eta_of_r0"] = exact_list(d, d.eta_of_r0, numeric_point);
     json first;

@@ -1,6 +1,6 @@
 #include "emit/latex_document.h"
 
-#include "emit/canonical_print.h"
+#include "model/canonical_print.h"
 
 #include <algorithm>
 #include <cctype>
@@ -104,13 +104,13 @@ class Printer {
 public:
     explicit Printer(const Derivation& d) : d_(d) {
         const Model& m = *d.model;
-        for (std::size_t a = 0; a < m.angles.size(); ++a) {
-            const auto& ang = m.angles[a];
+        for (std::size_t a = 0; a < m.angles().size(); ++a) {
+            const auto& ang = m.angles()[a];
             const std::string ph = std::string("\\TANANGLE") + char('A' + a);
             rename_[ang.tan_symbol] = realsymbol(ang.tan_symbol.get_name(), ph);
             post_.push_back({ph, "\\tan" + std::string(kGreek.count(ang.name) ? "" : " ") + tex_name(ang.name)});
         }
-        for (const auto& f : m.functions)
+        for (const auto& f : m.functions())
             for (int k = 0; k <= m.max_derivative(f.name); ++k) {
                 std::string t = tex_name(f.name);
                 t = k == 0 ? t : k == 1 ? "\\dot{" + t + "}" : k == 2 ? "\\ddot{" + t + "}" : t + "^{(" + std::to_string(k) + ")}";
@@ -350,34 +350,34 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
         for (std::size_t i = 0; i < lines.size(); ++i) body << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
         body << "\\end{align*}\n";
     };
-    const std::string eta = tex_name(m.small.get_name());
+    const std::string eta = tex_name(m.small().get_name());
 
     // Model.
     body << "\\section{The model}\n";
     body << "Unknown $2\\pi$-periodic functions of $\\tau$:";
     bool first = true;
-    for (const auto& f : m.functions)
+    for (const auto& f : m.functions())
         if (f.unknown) { body << (first ? " $" : ", $") << tex_name(f.name) << "$"; first = false; }
     body << ". Dots denote $d/d\\tau$. The equations (each $=0$) are\n";
     {
         std::vector<std::string> lines;
-        for (std::size_t i = 0; i < m.equations.size(); ++i)
-            lines.push_back(P.equation("0", m.equations[i], false));
-        for (const auto& o : m.outputs) lines.push_back(P.equation(tex_name(o.name), o.expression, false));
+        for (std::size_t i = 0; i < m.equations().size(); ++i)
+            lines.push_back(P.equation("0", m.equations()[i], false));
+        for (const auto& o : m.outputs()) lines.push_back(P.equation(tex_name(o.name), o.expression, false));
         align_block(lines);
     }
-    for (const auto& f : m.functions)
+    for (const auto& f : m.functions())
         if (!f.unknown) {
             body << "The ansatz for $" << tex_name(f.name) << "$ is\n";
             std::string tuned;
-            for (const auto& t : m.tunings)
+            for (const auto& t : m.tunings())
                 if (t.function == f.name) {
                     tuned = " + \\sum_{j\\ge 2}" + eta + "^{j}\\sum_{k\\ge " + std::to_string(t.min_harmonic) + "}\\bigl(" +
                             tex_name(f.name) + "_{j,k}^{c}\\cos k\\tau + " + tex_name(f.name) + "_{j,k}^{s}\\sin k\\tau\\bigr)";
                     body << "";
                 }
             body << "\\[ " << tex_name(f.name) << "(\\tau) = " << P.tex(P.renamed(f.fixed_part)) << tuned << " \\]\n";
-            for (const auto& t : m.tunings)
+            for (const auto& t : m.tunings())
                 if (t.function == f.name)
                     body << "where, at every order, the harmonics $k\\ge " << t.min_harmonic << "$ of $" << tex_name(f.name)
                          << "$ are fixed by requiring the harmonics $k\\ge " << t.min_harmonic << "$ of $" << tex_name(t.output)
@@ -398,8 +398,8 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
         body << "$";
         first = false;
     };
-    for (const auto& p : m.parameters) param_line(tex_name(p.name), p.symbol);
-    for (const auto& a : m.angles) param_line("\\tan" + tex_name(a.name), a.tan_symbol);
+    for (const auto& p : m.parameters()) param_line(tex_name(p.name), p.symbol);
+    for (const auto& a : m.angles()) param_line("\\tan" + tex_name(a.name), a.tan_symbol);
     body << " (symbols without a value are kept symbolic).\n";
 
     // Pre-pass: name all factors by preparing every expression in order.
@@ -418,7 +418,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                     if (h.k == 0) {
                         if (h.cos.is_zero()) continue;
                         std::string lhs = coefficient_name(name, j, 0, true);
-                        if (m.velocity && name == *m.velocity && j == 2) lhs = "w^{*} = " + lhs;
+                        if (m.velocity() && name == *m.velocity() && j == 2) lhs = "w^{*} = " + lhs;
                         expansion += (expansion.empty() ? "" : " + ") + coefficient_name(name, j, 0, true);
                         lines.push_back(P.equation(lhs, h.cos));
                         continue;
@@ -438,9 +438,9 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                 out << ", with\n";
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
-            if (m.velocity && j < static_cast<int>(d.mean_velocity.size()) && !d.mean_velocity[j].is_zero()) {
-                out << "Mean velocity term: $\\langle " << tex_name(*m.velocity) << "_{" << j << "}\\rangle = "
-                    << coefficient_name(*m.velocity, j, 0, true) << "$"
+            if (m.velocity() && j < static_cast<int>(d.mean_velocity.size()) && !d.mean_velocity[j].is_zero()) {
+                out << "Mean velocity term: $\\langle " << tex_name(*m.velocity()) << "_{" << j << "}\\rangle = "
+                    << coefficient_name(*m.velocity(), j, 0, true) << "$"
                     << (j == 2 ? " (the paper's $w^{*}$)" : "") << ".\n\n";
             }
         }
@@ -462,9 +462,9 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
         }
-        if (m.forcing && !d.rho.is_zero()) {
+        if (m.forcing() && !d.rho.is_zero()) {
             out << "\\section{Driving force}\n";
-            out << "At first order $" << tex_name(*m.forcing) << "_{1} = " << P.tex(P.renamed(m.forcing_scale))
+            out << "At first order $" << tex_name(*m.forcing()) << "_{1} = " << P.tex(P.renamed(m.forcing_scale()))
                 << "\\rho_{\\omega}\\sin(\\tau - \\phi_{\\omega})$ with\n\\begin{align*}\n";
             out << P.equation("\\rho_{\\omega}", d.rho);
             if (is_a<function>(d.phi) && d.phi.nops() == 2) {
@@ -475,7 +475,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                 out << "\\\\\n" << P.equation("\\phi_{\\omega}", d.phi) << "\n";
             }
             out << "\\end{align*}\n";
-            out << "The first-harmonic amplitude of $" << tex_name(*m.forcing) << "$ is $" << P.tex(P.renamed(m.forcing_scale))
+            out << "The first-harmonic amplitude of $" << tex_name(*m.forcing()) << "$ is $" << P.tex(P.renamed(m.forcing_scale()))
                 << " r_0$, $r_0 = \\sum_j r_j " << eta << "^{j}$:\n";
             std::vector<std::string> lines;
             for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
@@ -489,11 +489,11 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
         }
-        if (m.reversal && !d.omega_inv.empty()) {
-            const std::string p = tex_name(m.reversal->parameter);
+        if (m.reversal() && !d.omega_inv.empty()) {
+            const std::string p = tex_name(m.reversal()->parameter);
             out << "\\section{Reversal}\n";
             out << "The mean velocity changes sign at $" << p << "_{\\mathrm{inv}} = \\sum_p " << eta << "^{p}\\delta_{p}$ (with $"
-                << tex_name(m.reversal->eliminated) << " = " << P.tex(P.renamed(m.reversal->elimination)) << "$)"
+                << tex_name(m.reversal()->eliminated) << " = " << P.tex(P.renamed(m.reversal()->elimination)) << "$)"
                 << (d.omega_inv_exact ? "" : " (not exact)") << ":\n";
             std::vector<std::string> lines;
             for (std::size_t q = 0; q < d.omega_inv.size(); ++q)
@@ -552,7 +552,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
            "\\allowdisplaybreaks\n"
            "\\setlength{\\parindent}{0pt}\n"
            "\\title{"
-        << escape_text(m.title) << "\\\\\\large perturbation series to order " << d.order
+        << escape_text(m.title()) << "\\\\\\large perturbation series to order " << d.order
         << "}\n\\author{generated by bristlebot}\n\\date{}\n"
            "\\begin{document}\n\\maketitle\n"
         << body.str() << table.str() << "\\section{Series}\n" << series_part.str() << derived.str() << "\\end{document}\n";

@@ -3,7 +3,7 @@
 namespace bristlebot {
 
 std::vector<Erratum> paper_errata(const Model& model) {
-    if (model.name != "bristlebot") return {};
+    if (model.name() != "bristlebot") return {};
     return {
         {"E1: phase of $f_1$ (section Tuning the parameters)",
          R"(\phi_\omega=\arctan\Bigl(\frac{\chi^2/(\sigma^2\omega^2)-\theta_1^s}{\theta_1^c}\Bigr))",

@@ -36,12 +36,12 @@ template <class Ring>
 void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
     const Model& m = *d.model;
     const std::size_t K = static_cast<std::size_t>(d.order);
-    for (std::size_t f = 0; f < m.functions.size(); ++f) {
-        d.series_names.push_back(m.functions[f].name);
-        auto& list = d.series[m.functions[f].name];
+    for (std::size_t f = 0; f < m.functions().size(); ++f) {
+        d.series_names.push_back(m.functions()[f].name);
+        auto& list = d.series[m.functions()[f].name];
         for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.function(f, j)));
     }
-    for (const auto& o : m.outputs) {
+    for (const auto& o : m.outputs()) {
         d.series_names.push_back(o.name);
         auto& list = d.series[o.name];
         for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.output(o.name, j)));
@@ -54,13 +54,13 @@ void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
 template <class Ring>
 void collect_forcing(const PerturbationEngine<Ring>& engine, Derivation& d) {
     const Model& m = *d.model;
-    if (!m.forcing) return;
+    if (!m.forcing()) return;
     const Ring& ring = engine.ring();
     const std::size_t K = static_cast<std::size_t>(d.order);
     std::vector<typename Ring::Elem> X;  // X_1 of the forcing at orders 1..K, shifted to start at 0
     for (std::size_t j = 1; j <= K; ++j) {
-        const int fi = m.function_index(*m.forcing);
-        X.push_back(fi >= 0 ? engine.function(static_cast<std::size_t>(fi), j)[1] : engine.output(*m.forcing, j)[1]);
+        const int fi = m.function_index(*m.forcing());
+        X.push_back(fi >= 0 ? engine.function(static_cast<std::size_t>(fi), j)[1] : engine.output(*m.forcing(), j)[1]);
     }
     if (X.empty() || Ring::is_zero(X[0])) return;
     Coefficients<Ring> P(X.size(), Ring::zero());
@@ -71,7 +71,7 @@ void collect_forcing(const PerturbationEngine<Ring>& engine, Derivation& d) {
     for (std::size_t i = 1; i < P.size(); ++i) u[i] = P[i] * inv_p0;
     const Coefficients<Ring> s = sqrt_one_plus(ring, u);
     const ex p0 = Ring::to_ex(Ring::real_part_times2(P[0]) * ring.rational(1, 2));
-    const ex R = 2 * sqrt(p0) / m.forcing_scale.subs(d.point.substitutions());
+    const ex R = 2 * sqrt(p0) / m.forcing_scale().subs(d.point.substitutions());
     d.forcing_amplitude.assign(K + 1, 0);
     for (std::size_t j = 1; j <= K; ++j) d.forcing_amplitude[j] = R * Ring::to_ex(s[j - 1]);
     d.rho = R;
@@ -99,7 +99,7 @@ void collect_operators(const PerturbationEngine<Ring>& engine, Derivation& d) {
         // Response of the unknowns to a unit tuned harmonic with the tuning
         // rows dropped: -L_uu^{-1} L_un (complex); the paper's Theta_k acts
         // on (n^c, n^s) as [[Re g, Im g], [-Im g, Re g]] for X = (c - i s)/2.
-        const unsigned nu = static_cast<unsigned>(m.equations.size());
+        const unsigned nu = static_cast<unsigned>(m.equations().size());
         matrix Luu(nu, nu), Lun(nu, 1);
         for (unsigned r = 0; r < nu; ++r) {
             for (unsigned c = 0; c < nu; ++c) Luu(r, c) = L(r, c);
@@ -121,8 +121,8 @@ void run(const Ring& ring, Derivation& d) {
     collect_forcing(engine, d);
     collect_operators(engine, d);
     const Model& m = *d.model;
-    if (m.velocity) {
-        const int v = m.function_index(*m.velocity);
+    if (m.velocity()) {
+        const int v = m.function_index(*m.velocity());
         for (int j = 0; j <= d.order; ++j) {
             const auto& p = engine.function(static_cast<std::size_t>(v), static_cast<std::size_t>(j));
             d.mean_velocity.push_back(Ring::to_ex(Ring::real_part_times2(p[0]) * ring.rational(1, 2)));
@@ -134,7 +134,7 @@ void run(const Ring& ring, Derivation& d) {
 // from a symbolic run in which the reversal parameter is free.
 std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
                                                      const realsymbol& x) {
-    const Reversal& r = *m.reversal;
+    const Reversal& r = *m.reversal();
     exmap values = d.point.substitutions();
     values.erase(p);
     values[x] = r.elimination.subs(values);
@@ -151,7 +151,7 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
     ExpressionGraph graph(m);
     PerturbationEngine<SymbolicRing> engine(graph, ring);
     engine.solve_to(static_cast<std::size_t>(d.order));
-    const int v = m.function_index(*m.velocity);
+    const int v = m.function_index(*m.velocity());
     for (int j = 0; j <= d.order; ++j) {
         const RationalFunction mean =
             engine.function(static_cast<std::size_t>(v), static_cast<std::size_t>(j))[0].real_part().canonical();
@@ -161,14 +161,14 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
 }
 
 bool rational_point(const Model& m, const ParameterPoint& pt) {
-    for (const auto& p : m.parameters) {
+    for (const auto& p : m.parameters()) {
         const ex v = ex(p.symbol).subs(pt.substitutions());
         if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_rational()) {
             // omega = sqrt(xi/lambda) may be irrational while omega^2 is rational.
             if (!is_a<numeric>(normal(pow(v, 2))) ) return false;
         }
     }
-    for (const auto& a : m.angles) {
+    for (const auto& a : m.angles()) {
         const ex v = ex(a.tan_symbol).subs(pt.substitutions());
         if (!is_a<numeric>(v)) return false;
     }
@@ -212,8 +212,8 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
             run(FloatRing(point.numeric_substitutions(), options.digits), d);
             break;
     }
-    if (options.reversal && model->reversal && model->velocity && kind != RingKind::Double && kind != RingKind::Float) {
-        const Reversal& r = *model->reversal;
+    if (options.reversal && model->reversal() && model->velocity() && kind != RingKind::Double && kind != RingKind::Float) {
+        const Reversal& r = *model->reversal();
         const realsymbol* p = model->parameter_symbol(r.parameter);
         const realsymbol* x = model->parameter_symbol(r.eliminated);
         if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);

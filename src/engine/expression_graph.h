@@ -3,14 +3,25 @@
 // polynomial coefficients. Common subexpressions share a node. Constants
 // stay GiNaC expressions of the parameters until a coefficient ring turns
 // them into its elements, so one graph serves every ring.
+// An elementary function of a non-constant argument x is compiled by
+// splitting x = x_0 + s, with x_0 its zero-order value (a constant: the
+// parameters, the zero-order values of the unknowns and ansatz functions)
+// and s = O(small) (a SmallPart node), and composing the Taylor series:
+//   sin/cos(x_0 + s) by the addition theorems from sin s, cos s;
+//   exp(x_0 + s) = exp(x_0) exp(s);
+//   log(x_0 + s) = log(x_0) + log(1 + s/x_0)            (x_0 != 0);
+//   (x_0 + s)^a  = x_0^a (1 + s/x_0)^a, a rational       (x_0 != 0),
+// except positive integer powers, which are products (no condition).
 #pragma once
 
 #include "model/model.h"
+#include "solve/harmonic_operator.h"
 
 #include <ginac/ginac.h>
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace bristlebot {
@@ -25,12 +36,16 @@ enum class NodeOp {
     Mul,        // args[0] * args[1]
     Sin,        // sin(args[0]); args[0] has no order-0 term; partner is the Cos node
     Cos,        // cos(args[0]); partner is the Sin node
+    SmallPart,  // args[0] without its order-0 coefficient
+    Exp,        // exp(args[0]); args[0] has no order-0 term
+    Log1p,      // log(1 + args[0]); args[0] has no order-0 term
+    Pow1p,      // (1 + args[0])^value, value rational; args[0] has no order-0 term
 };
 
 struct GraphNode {
     NodeOp op;
     std::vector<int> args;
-    GiNaC::ex value = 0;   // Constant, Scale
+    GiNaC::ex value = 0;   // Constant, Scale; Pow1p: the exponent
     int function = -1;     // Function: index into Model::functions
     int derivative = 0;    // Function: order of the tau-derivative
     int harmonic = 0;      // Harmonic: k
@@ -60,6 +75,11 @@ public:
 
     // d expr / d f^{(m)} at the zero-order solution, as a constant.
     GiNaC::ex linear_coefficient(const GiNaC::ex& expr, int function, int derivative) const;
+    // The model linearized at its zero-order solution (rows: the equations,
+    // then the tuned outputs), as the harmonic solver needs it.
+    HarmonicOperator harmonic_operator() const;
+    // The value of a constant-coefficient expression at order 0.
+    GiNaC::ex zero_order_value(const GiNaC::ex& e) const;
 
 private:
     int compile(const GiNaC::ex& e);
@@ -67,11 +87,21 @@ private:
     bool is_constant(const GiNaC::ex& e) const;
     int product(int a, int b);
     int compile_trig(const GiNaC::ex& e, bool sine);
+    int compile_power(const GiNaC::ex& e);
+    int compile_exp_log(const GiNaC::ex& e, bool is_log);
+    // x = x0 + s: x0 (returned) and the node of s.
+    GiNaC::ex split(const GiNaC::ex& x, const char* what, const GiNaC::ex& whole, int& small_node);
+    int constant_node(const GiNaC::ex& value);
+    int scale_node(const GiNaC::ex& factor, int arg);
+    int unary(NodeOp op, int arg, const GiNaC::ex& value = 0);
+    [[noreturn]] void fail(const std::string& what) const;
 
     const Model& model_;
     std::vector<GraphNode> nodes_;
     std::map<GiNaC::ex, int, GiNaC::ex_is_less> memo_;
     std::map<std::pair<int, int>, int> products_;
+    std::map<std::tuple<int, int, std::string>, int> unary_;  // (op, arg, value) -> node
+    std::map<int, std::pair<int, int>> trig_;                 // s node -> (sin s, cos s)
     std::vector<int> equations_;
     std::vector<GiNaC::ex> equation_ex_;
     std::map<std::string, int> outputs_;
@@ -79,6 +109,7 @@ private:
     std::map<int, int> ansatz_;
     GiNaC::exmap zero_order_;
     GiNaC::lst function_symbols_;
+    std::string context_;  // "FILE:LINE: " of the statement being compiled, for messages
 };
 
 }  // namespace bristlebot

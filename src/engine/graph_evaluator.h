@@ -4,9 +4,11 @@
 // the order-j unknowns between two evaluations of order j.
 #pragma once
 
+#include "base/errors.h"
 #include "engine/expression_graph.h"
 #include "series/trig_poly.h"
 
+#include <stdexcept>
 #include <vector>
 
 namespace bristlebot {
@@ -23,7 +25,8 @@ public:
         constants_.resize(nodes.size());
         for (std::size_t i = 0; i < nodes.size(); ++i) {
             const GraphNode& n = nodes[i];
-            if (n.op == NodeOp::Constant || n.op == NodeOp::Scale) constants_[i] = ring.constant(n.value);
+            if (n.op == NodeOp::Constant || n.op == NodeOp::Scale || n.op == NodeOp::Pow1p)
+                constants_[i] = constant(ring, n.value, graph.model());
             if (n.op == NodeOp::Harmonic) {
                 // cos k tau -> X_k = 1/2;  sin k tau -> X_k = -i/2
                 constants_[i] = ring.constant(n.sine ? -GiNaC::I / 2 : GiNaC::ex(1) / 2);
@@ -48,10 +51,12 @@ public:
 
     // Adds to coefficient j (j >= 1) of every node the change caused by the
     // order-j function increments `delta`. Order j of a product a*b involves
-    // the order-j coefficients of a and b only through a_j b_0 + a_0 b_j, and
-    // of sin/cos(s) only through s_j cos(s)_0 (sin(s)_0 = 0), so the
-    // correction costs one product with an order-0 coefficient per node
-    // instead of a second full evaluation.
+    // the order-j coefficients of a and b only through a_j b_0 + a_0 b_j; of
+    // sin/cos(s) only through s_j cos(s)_0 (sin(s)_0 = 0); of exp(s) through
+    // s_j exp(s)_0 = s_j; of log(1+u) through u_j; of (1+u)^a through a u_j
+    // (the i = j terms of the recurrences below, the only ones holding an
+    // order-j coefficient), so the correction costs one product with an
+    // order-0 coefficient per node instead of a second full evaluation.
     void correct(std::size_t j, const FunctionSeries& delta) {
         const auto& nodes = graph_.nodes();
         std::vector<Poly> d(nodes.size());
@@ -82,6 +87,14 @@ public:
                 case NodeOp::Sin:
                     r.add_product(d[static_cast<std::size_t>(n.args[0])], arg(n.partner, 0));
                     break;
+                case NodeOp::SmallPart:
+                case NodeOp::Exp:
+                case NodeOp::Log1p:
+                    r = d[static_cast<std::size_t>(n.args[0])];
+                    break;
+                case NodeOp::Pow1p:
+                    r = d[static_cast<std::size_t>(n.args[0])].scaled(constants_[i]);
+                    break;
             }
             r.trim();
             if (!r.empty()) {
@@ -100,13 +113,13 @@ private:
         Poly r;
         switch (n.op) {
             case NodeOp::Constant:
-                if (j == 0) r.at(0) = constants_[self];
+                if (j == 0) r.grow_to(0) = constants_[self];
                 break;
             case NodeOp::Small:
-                if (j == 1) r.at(0) = ring_->rational(1, 1);
+                if (j == 1) r.grow_to(0) = ring_->rational(1, 1);
                 break;
             case NodeOp::Harmonic:
-                if (j == 0) r.at(static_cast<std::size_t>(n.harmonic)) = constants_[self];
+                if (j == 0) r.grow_to(static_cast<std::size_t>(n.harmonic)) = constants_[self];
                 break;
             case NodeOp::Function: {
                 const auto& f = functions[static_cast<std::size_t>(n.function)];
@@ -126,9 +139,85 @@ private:
             case NodeOp::Cos:
                 r = sin_cos(n, j);
                 break;
+            case NodeOp::SmallPart:
+                if (j > 0) r = arg(n.args[0], j);
+                break;
+            case NodeOp::Exp:
+                r = exp_series(n, self, j);
+                break;
+            case NodeOp::Log1p:
+                r = log1p_series(n, self, j);
+                break;
+            case NodeOp::Pow1p:
+                r = pow1p_series(n, self, j);
+                break;
         }
         r.trim();
         return r;
+    }
+
+    // The recurrences below are the eta-derivatives of the defining
+    // differential equations, coefficient by coefficient (exact in every
+    // ring: only +, * and division by the integer j). Subtractions are
+    // written as additions of (-1)-scaled terms, so that the magnitude ring
+    // of the floating checks (perturbation_engine.h) bounds every term.
+    // E = exp s, s_0 = 0:  E' = s' E,  j E_j = sum_{i=1}^{j} i s_i E_{j-i}.
+    Poly exp_series(const GraphNode& n, std::size_t self, std::size_t j) {
+        Poly r;
+        if (j == 0) {
+            r.grow_to(0) = ring_->rational(1, 1);
+            return r;
+        }
+        for (std::size_t i = 1; i <= j; ++i) {
+            const Poly& s = arg(n.args[0], i);
+            if (!s.empty()) r.add_product(s.scaled(ring_->rational(static_cast<long>(i), 1)), arg(static_cast<int>(self), j - i));
+        }
+        return r.scaled(ring_->rational(1, static_cast<long>(j)));
+    }
+    // L = log(1 + u), u_0 = 0:  (1 + u) L' = u',
+    // L_j = u_j - (1/j) sum_{i=1}^{j-1} i L_i u_{j-i}.
+    Poly log1p_series(const GraphNode& n, std::size_t self, std::size_t j) {
+        if (j == 0) return Poly();
+        Poly sum;
+        for (std::size_t i = 1; i < j; ++i) {
+            const Poly& l = arg(static_cast<int>(self), i);
+            if (!l.empty()) sum.add_product(l.scaled(ring_->rational(static_cast<long>(i), 1)), arg(n.args[0], j - i));
+        }
+        Poly r = arg(n.args[0], j);
+        r += sum.scaled(ring_->rational(-1, static_cast<long>(j)));
+        return r;
+    }
+    // P = (1 + u)^a, u_0 = 0:  (1 + u) P' = a u' P,
+    // j P_j = a sum_{i=1}^{j} i u_i P_{j-i} - sum_{i=1}^{j-1} (j-i) u_i P_{j-i}.
+    Poly pow1p_series(const GraphNode& n, std::size_t self, std::size_t j) {
+        Poly r;
+        if (j == 0) {
+            r.grow_to(0) = ring_->rational(1, 1);
+            return r;
+        }
+        Poly with_a, without;
+        for (std::size_t i = 1; i <= j; ++i) {
+            const Poly& u = arg(n.args[0], i);
+            if (u.empty()) continue;
+            const Poly& p = arg(static_cast<int>(self), j - i);
+            with_a.add_product(u.scaled(ring_->rational(static_cast<long>(i), 1)), p);
+            if (i < j) without.add_product(u.scaled(ring_->rational(-static_cast<long>(j - i), 1)), p);
+        }
+        r = with_a.scaled(constants_[self]);
+        r += without;
+        return r.scaled(ring_->rational(1, static_cast<long>(j)));
+    }
+
+    // A constant of the model in the ring; a division by zero at this
+    // parameter point is the model's error, named in its terms.
+    static typename Ring::Elem constant(const Ring& ring, const GiNaC::ex& value, const Model& model) {
+        try {
+            return ring.constant(value);
+        } catch (const std::overflow_error&) {
+        } catch (const GiNaC::pole_error&) {
+        }
+        throw ModelError(model.source() + ": the model divides by zero at this parameter point (in the constant " +
+                         model.user_string(value) + ")");
     }
 
     // S = sin s, C = cos s with s_0 = 0: j S_j = sum_i i s_i C_{j-i},
@@ -136,7 +225,7 @@ private:
     Poly sin_cos(const GraphNode& n, std::size_t j) {
         Poly r;
         if (j == 0) {
-            if (n.op == NodeOp::Cos) r.at(0) = ring_->rational(1, 1);
+            if (n.op == NodeOp::Cos) r.grow_to(0) = ring_->rational(1, 1);
             return r;
         }
         const int other = n.partner;

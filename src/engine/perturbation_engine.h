@@ -3,17 +3,37 @@
 // tuned ansatz harmonics) enter linearly through the zero-order operator,
 // so each order is: evaluate the graph with the order-j unknowns set to
 // zero (the right-hand side), solve harmonic by harmonic in closed form,
-// store, and evaluate again. The second evaluation doubles as a check:
-// the equations (and tuned outputs) must vanish exactly at order j.
+// store, and correct the evaluation. The corrected evaluation doubles as a
+// check, in every ring: the equations (and tuned outputs) must vanish at
+// order j, exactly in the exact rings and, in the floating rings, to within
+// a bound on the rounding error of their computation (check_order).
+//
+// Before solving order j, every harmonic that can occur up to that order is
+// checked for resonance, whether or not the right-hand side happens to
+// vanish there: the harmonics of order j are bounded by h*j, h the highest
+// harmonic written in the model (at least 1: the fundamental of the 2pi
+// period is always checked, so a free oscillation such as van der Pol's is
+// diagnosed), and any harmonic present in the right-hand side is checked
+// when it is solved. A singular L(k) means the 2pi-periodic solution is not
+// unique (k > 0: resonance; k = 0: an undetermined mean); that is the
+// model's error (ModelError), named with k and det L(k) in the model's symbols.
 #pragma once
 
-#include "engine/graph_evaluator.h"
 #include "base/errors.h"
+#include "engine/graph_evaluator.h"
+#include "solve/adjugate.h"
 #include "solve/harmonic_operator.h"
 
+#include <cln/float.h>
+#include <cln/real.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
-#include <stdexcept>
 #include <vector>
 
 namespace bristlebot {
@@ -22,6 +42,56 @@ namespace bristlebot {
 // values that do not solve the model) are ModelErrors.
 using EngineError = ModelError;
 
+// Absolute values of a floating computation: the same graph evaluated on
+// |inputs| and |constants| with every subtraction turned into an addition
+// (the evaluator writes subtractions as additions of (-1)-scaled terms).
+// By the standard forward error analysis, a value computed in floating
+// point with at most d roundings of relative size u along any path from the
+// inputs differs from its exact value (for the rounded inputs) by at most
+// gamma_d * m, gamma_d = d u / (1 - d u), m its magnitude here.
+class MagnitudeRing {
+public:
+    using Elem = double;
+    explicit MagnitudeRing(GiNaC::exmap values) : values_(std::move(values)) {}
+    static Elem zero() { return 0.0; }
+    static bool is_zero(Elem x) { return x == 0.0; }
+    static Elem conj(Elem x) { return x; }
+    static void add_mul(Elem& acc, Elem x, Elem y) { acc += x * y; }
+    static void add_mul_mirror(Elem& sum, Elem& mirror, Elem x, Elem y, bool) {
+        sum += x * y;
+        mirror += x * y;
+    }
+    static Elem real_part_times2(Elem x) { return 2.0 * x; }
+    static Elem times_ik_power(Elem x, long k, int m) { return x * std::pow(std::fabs(static_cast<double>(k)), m); }
+    Elem constant(const GiNaC::ex& e) const {
+        const GiNaC::ex v = e.subs(values_).evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InternalError("a constant of the model is not numeric in the magnitude ring");
+        return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)).to_double();
+    }
+    Elem rational(long p, long q) const { return std::fabs(static_cast<double>(p) / static_cast<double>(q)); }
+    static GiNaC::ex to_ex(Elem x) { return GiNaC::numeric(x); }
+    static Elem reduce(Elem x) { return x; }
+    static constexpr bool exact = false;
+
+private:
+    GiNaC::exmap values_;
+};
+
+inline double magnitude(const std::complex<double>& x) { return std::abs(x); }
+inline double magnitude(const cln::cl_N& x) { return cln::double_approx(cln::abs(x)); }
+template <class E>
+double magnitude(const E&) { return 0.0; }  // exact rings: not used
+
+// The unit roundoff u of a floating ring (at least 1e-300, what a double
+// can hold: a weaker check for --digits beyond ~300, never a false one).
+template <class Ring>
+double unit_roundoff(const Ring& ring) {
+    if constexpr (std::is_same_v<typename Ring::Elem, std::complex<double>>) return std::ldexp(1.0, -53);
+    else if constexpr (std::is_same_v<typename Ring::Elem, cln::cl_N>)
+        return std::max(std::pow(10.0, 1.0 - static_cast<double>(ring.digits())), 1e-300);
+    else return 0.0;
+}
+
 template <class Ring>
 class PerturbationEngine {
 public:
@@ -29,11 +99,15 @@ public:
     using Poly = TrigPoly<Ring>;
 
     PerturbationEngine(const ExpressionGraph& graph, Ring ring)
-        : graph_(graph), ring_(std::move(ring)), operator_(graph), evaluator_(graph_, ring_) {
+        : graph_(graph), ring_(std::move(ring)), operator_(graph.harmonic_operator()), evaluator_(graph_, ring_),
+          magnitude_ring_(ring_.values()) {
+        if constexpr (floating) magnitude_evaluator_.emplace(graph_, magnitude_ring_);
         const Model& m = graph.model();
-        functions_.resize(m.functions.size());
-        for (std::size_t f = 0; f < m.functions.size(); ++f)
-            if (!m.functions[f].unknown) ansatz_mask_.emplace(f, graph.dependencies(graph.ansatz(static_cast<int>(f))));
+        functions_.resize(m.functions().size());
+        magnitudes_.resize(m.functions().size());
+        for (std::size_t f = 0; f < m.functions().size(); ++f)
+            if (!m.functions()[f].unknown) ansatz_mask_.emplace(f, graph.dependencies(graph.ansatz(static_cast<int>(f))));
+        if constexpr (!Ring::exact) rounding_depth_ = longest_path();
     }
 
     // Solves orders up to K (continuing from where the last call stopped).
@@ -55,36 +129,87 @@ public:
     }
 
 private:
+    static constexpr bool floating = !Ring::exact;
+    GraphEvaluator<MagnitudeRing>& majorant() { return *magnitude_evaluator_; }
+    const GraphEvaluator<MagnitudeRing>& majorant() const { return *magnitude_evaluator_; }
+
     void step() {
         const std::size_t j = static_cast<std::size_t>(++order_);
         const Model& m = graph_.model();
-        for (std::size_t f = 0; f < m.functions.size(); ++f) {
+        for (std::size_t f = 0; f < m.functions().size(); ++f) {
             functions_[f].resize(j + 1);
-            if (m.functions[f].unknown) {
-                functions_[f][j] = j == 0 ? constant_poly(m.functions[f].zero_order) : Poly();
+            magnitudes_[f].resize(j + 1);
+            if (m.functions()[f].unknown) {
+                functions_[f][j] = j == 0 ? constant_poly(m.functions()[f].zero_order) : Poly();
+                if constexpr (floating)
+                    magnitudes_[f][j] = j == 0 ? magnitude_poly(functions_[f][j]) : TrigPoly<MagnitudeRing>();
             } else {
                 evaluator_.evaluate(j, functions_, &ansatz_mask_.at(f));
                 functions_[f][j] = evaluator_.coefficient(graph_.ansatz(static_cast<int>(f)), j);
+                if constexpr (floating) {
+                    majorant().evaluate(j, magnitudes_, &ansatz_mask_.at(f));
+                    magnitudes_[f][j] = majorant().coefficient(graph_.ansatz(static_cast<int>(f)), j);
+                }
             }
         }
         evaluator_.evaluate(j, functions_);
-        if (j > 0) solve_order(j);
+        if constexpr (floating) majorant().evaluate(j, magnitudes_);
+        if (j > 0) {
+            check_resonances(j);
+            solve_order(j);
+        }
         check_order(j);
     }
 
     Poly constant_poly(const GiNaC::ex& value) const {
         Poly p;
-        p.at(0) = ring_.constant(value);
+        p.grow_to(0) = ring_.constant(value);
         p.trim();
         return p;
+    }
+    static TrigPoly<MagnitudeRing> magnitude_poly(const Poly& p) {
+        TrigPoly<MagnitudeRing> r;
+        for (std::size_t k = 0; k < p.size(); ++k)
+            if (!Ring::is_zero(p[k])) r.grow_to(k) = magnitude(p[k]);
+        return r;
     }
 
     // Harmonics present in the order-j right-hand side.
     std::size_t harmonic_count(std::size_t j) const {
         std::size_t n = 0;
         for (std::size_t i = 0; i < graph_.equations().size(); ++i) n = std::max(n, equation(i, j).size());
-        for (const auto& t : graph_.model().tunings) n = std::max(n, output(t.output, j).size());
+        for (const auto& t : graph_.model().tunings()) n = std::max(n, output(t.output, j).size());
         return n;
+    }
+
+    // The harmonics that can occur at order j: k <= max(1, h) * j.
+    void check_resonances(std::size_t j) {
+        const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(graph_.model().max_written_harmonic()));
+        for (std::size_t k = 0; k <= h * j; ++k) check_harmonic(static_cast<int>(k));
+    }
+
+    void check_harmonic(int k) {
+        if (checked_.count(k)) return;
+        if constexpr (floating) {
+            solver(k);  // the floating solver tests its determinant
+        } else {
+            const GiNaC::ex det = operator_.determinant(k);
+            if (normal(det.subs(ring_.values())).is_zero()) singular(k, det);
+        }
+        checked_.insert(k);
+    }
+
+    [[noreturn]] void singular(int k, const GiNaC::ex& det) const {
+        const Model& m = graph_.model();
+        const bool identically = normal(det).is_zero();
+        const std::string where = identically ? "for every parameter value" : "at this parameter point";
+        const std::string d = "det L(" + std::to_string(k) + ") = " + m.user_string(det) + " vanishes " + where;
+        if (k == 0)
+            throw EngineError(m.source() + ": the mean of the solution is undetermined: the operator of harmonic 0 is singular (" + d +
+                              ", so no term fixes the mean)");
+        throw EngineError(m.source() + ": resonance at harmonic " + std::to_string(k) + ": " + d +
+                          ", so the periodic solution is not unique (harmonics up to " +
+                          std::to_string(std::max(1, m.max_written_harmonic())) + "*order are checked)");
     }
 
     void solve_order(std::size_t j) {
@@ -92,51 +217,123 @@ private:
         // The order-j increments of every function: the graph's coefficients
         // at order j change only linearly in them (see GraphEvaluator::correct).
         typename GraphEvaluator<Ring>::FunctionSeries delta(functions_.size(), std::vector<Poly>(j + 1));
+        typename GraphEvaluator<MagnitudeRing>::FunctionSeries magnitude_delta(
+            functions_.size(), std::vector<TrigPoly<MagnitudeRing>>(j + 1));
         for (std::size_t k = 0; k < count; ++k) {
             const int kk = static_cast<int>(k);
             const OperatorLayout layout = operator_.layout(kk);
             std::vector<Elem> rhs;
+            std::vector<double> rhs_magnitude;
             bool all_zero = true;
-            for (std::size_t i = 0; i < graph_.equations().size(); ++i) rhs.push_back(equation(i, j)[k]);
-            for (const auto& name : layout.tuned_outputs) rhs.push_back(output(name, j)[k]);
+            for (std::size_t i = 0; i < graph_.equations().size(); ++i) {
+                rhs.push_back(equation(i, j)[k]);
+                if constexpr (floating) rhs_magnitude.push_back(majorant().coefficient(graph_.equations()[i], j)[k]);
+            }
+            for (const auto& name : layout.tuned_outputs) {
+                rhs.push_back(output(name, j)[k]);
+                if constexpr (floating) rhs_magnitude.push_back(majorant().coefficient(graph_.output(name), j)[k]);
+            }
             for (const Elem& r : rhs) all_zero = all_zero && Ring::is_zero(r);
             if (all_zero) continue;
             const Solver& s = solver(kk);
+            checked_.insert(kk);
             for (std::size_t c = 0; c < layout.columns.size(); ++c) {
                 Elem x = Ring::zero();
-                for (std::size_t r = 0; r < rhs.size(); ++r)
+                double bound = 0;
+                for (std::size_t r = 0; r < rhs.size(); ++r) {
                     if (!Ring::is_zero(rhs[r]) && !Ring::is_zero(s.numerator[c][r])) x = x - s.numerator[c][r] * rhs[r];
+                    if constexpr (floating) bound += s.numerator_magnitude[c][r] * rhs_magnitude[r];
+                }
                 if (Ring::is_zero(x)) continue;
                 const std::size_t f = static_cast<std::size_t>(layout.columns[c]);
                 const Elem value = Ring::reduce(x * s.inverse_denominator);
-                functions_[f][j].at(k) = functions_[f][j][k] + value;
-                delta[f][j].at(k) = value;
+                functions_[f][j].grow_to(k) = functions_[f][j][k] + value;
+                delta[f][j].grow_to(k) = value;
+                if constexpr (floating) {
+                    // |x| <= kappa sum_r |adj_cr| m(rhs_r) / |det| bounds the solved
+                    // value and its rounding (kappa: see numeric_solver).
+                    const double m = std::max(magnitude(value), bound * s.magnitude_scale);
+                    magnitudes_[f][j].grow_to(k) = magnitudes_[f][j][k] + m;
+                    magnitude_delta[f][j].grow_to(k) = m;
+                }
             }
         }
         for (auto& f : functions_) f[j].trim();
         for (auto& f : delta) f[j].trim();
         evaluator_.correct(j, delta);
+        if constexpr (floating) majorant().correct(j, magnitude_delta);
     }
 
+    // Exact rings: every equation and tuned output harmonic is exactly zero.
+    // Floating rings: |value| <= gamma * magnitude, with
+    //   gamma = 8 (D + 4) (j + 1) M u,
+    // D the longest path of the graph (roundings of chained nodes; the
+    // recurrences of sin, exp, log and powers chain up to j + 1 orders), M the
+    // most terms one coefficient can sum at order j ((j+1) factors of a
+    // Cauchy product times 2(H+1) harmonic pairs, or the widest sum node),
+    // u the unit roundoff: d = (D + 4) M bounds the roundings along any path
+    // (the 4: constants, the solve's numerator, its scaling, the correction),
+    // and the factor 8 covers complex products (|error| <= 2 sqrt 2 u |x||y|)
+    // and gamma_d = d u / (1 - d u) for d u <= 1/2.
     void check_order(std::size_t j) const {
-        if (!Ring::exact) return;
-        for (std::size_t i = 0; i < graph_.equations().size(); ++i)
-            if (!equation(i, j).is_zero())
-                throw EngineError("internal check failed: equation " + std::to_string(i + 1) +
-                                  " does not vanish at order " + std::to_string(j) +
-                                  (j == 0 ? " (the zero-order values do not solve the model)" : ""));
-        for (const auto& t : graph_.model().tunings) {
-            const Poly& o = output(t.output, j);
-            for (std::size_t k = static_cast<std::size_t>(t.min_harmonic); k < o.size(); ++k)
-                if (!Ring::is_zero(o[k]))
-                    throw EngineError("internal check failed: tuning of " + t.function + " leaves harmonic " +
-                                      std::to_string(k) + " of " + t.output + " at order " + std::to_string(j));
+        const Model& m = graph_.model();
+        double gamma = 0;
+        if constexpr (floating) {
+            const double H = static_cast<double>(std::max(1, m.max_written_harmonic())) * static_cast<double>(j + 1);
+            const double M = std::max(static_cast<double>(widest_sum_), static_cast<double>(j + 1) * 2.0 * (H + 1.0));
+            gamma = 8.0 * static_cast<double>(rounding_depth_ + 4) * static_cast<double>(j + 1) * M * unit_roundoff(ring_);
         }
+        auto nonzero = [&](const Elem& value, double size) {
+            if constexpr (floating) return magnitude(value) > gamma * size;
+            else return !Ring::is_zero(value);
+        };
+        for (std::size_t i = 0; i < graph_.equations().size(); ++i) {
+            const Poly& e = equation(i, j);
+            for (std::size_t k = 0; k < e.size(); ++k) {
+                const double size = floating ? majorant().coefficient(graph_.equations()[i], j)[k] : 0.0;
+                if (!nonzero(e[k], size)) continue;
+                const std::string at = m.source() + ":" + std::to_string(m.equation_line(i)) + ": ";
+                if (j == 0)
+                    throw EngineError(at + "the zero-order values do not solve this equation (its order-0 value is " +
+                                      m.user_string(zero_order_value(e)) + ", not 0)");
+                std::ostringstream msg;
+                msg << at << "equation " << (i + 1) << " does not vanish at order " << j << ", harmonic " << k;
+                if (floating) msg << " (residual " << magnitude(e[k]) << ", bound " << gamma * size << ")";
+                throw InternalError(msg.str());
+            }
+        }
+        for (const auto& t : m.tunings()) {
+            const Poly& o = output(t.output, j);
+            for (std::size_t k = static_cast<std::size_t>(t.min_harmonic); k < o.size(); ++k) {
+                const double size = floating ? majorant().coefficient(graph_.output(t.output), j)[k] : 0.0;
+                if (nonzero(o[k], size))
+                    throw InternalError("tuning of " + t.function + " leaves harmonic " + std::to_string(k) + " of " +
+                                        t.output + " at order " + std::to_string(j));
+            }
+        }
+    }
+
+    // The order-0 value of a residual as an expression (for messages).
+    GiNaC::ex zero_order_value(const Poly& p) const {
+        GiNaC::ex sum = 0;
+        const GiNaC::symbol tau = graph_.model().tau();
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            if (Ring::is_zero(p[k])) continue;
+            const GiNaC::ex x = Ring::to_ex(p[k]);
+            if (k == 0) sum += GiNaC::real_part(x);
+            else sum += 2 * GiNaC::real_part(x) * cos(static_cast<int>(k) * tau) - 2 * GiNaC::imag_part(x) * sin(static_cast<int>(k) * tau);
+        }
+        return sum;
     }
 
     struct Solver {
         std::vector<std::vector<Elem>> numerator;
         Elem inverse_denominator;
+        // Floating rings: |adj(L)| entries and kappa/|det|, kappa =
+        // prod_r ||row_r(L)||_1 / |det| >= 1 (Hadamard), which bounds the
+        // relative rounding of det and adj against their magnitudes.
+        std::vector<std::vector<double>> numerator_magnitude;
+        double magnitude_scale = 0;
     };
 
     const Solver& solver(int k) {
@@ -145,13 +342,8 @@ private:
         if constexpr (!Ring::exact) return solvers_.emplace(k, numeric_solver(k)).first->second;
         const HarmonicOperator::Inverse inv = operator_.inverse(k);
         Solver s;
-        const GiNaC::ex q = inv.denominator.subs(value_map()).normal();
-        if (q.is_zero()) {
-            std::ostringstream msg;
-            msg << "the linear operator at harmonic " << k << " is singular at this parameter point (det = "
-                << inv.determinant << ")";
-            throw EngineError(msg.str());
-        }
+        const GiNaC::ex q = inv.denominator.subs(ring_.values()).normal();
+        if (q.is_zero()) singular(k, inv.determinant);
         s.inverse_denominator = ring_.constant(1 / inv.denominator);
         for (unsigned c = 0; c < inv.numerator.rows(); ++c) {
             s.numerator.emplace_back();
@@ -163,60 +355,65 @@ private:
     // Floating rings: L(k) evaluated entry by entry, inverted as adj(L)/det
     // in the ring (the exact rings keep the symbolic closed form, which the
     // floating ones would only round; this skips a symbolic 3x3 inverse and
-    // its normalization per harmonic, ~10% of a K = 200 run).
+    // its normalization per harmonic, ~10% of a K = 200 run). L(k) counts as
+    // singular when |det| <= 64 n u prod_r ||row_r||_1, the size of the
+    // rounding error of a determinant that is zero.
     Solver numeric_solver(int k) const {
         const GiNaC::matrix Lk = operator_.matrix(k);
         const std::size_t n = Lk.rows();
-        std::vector<std::vector<Elem>> L(n, std::vector<Elem>(n));
-        for (std::size_t r = 0; r < n; ++r)
-            for (std::size_t c = 0; c < n; ++c) L[r][c] = ring_.constant(Lk(static_cast<unsigned>(r), static_cast<unsigned>(c)));
-        std::vector<std::size_t> all(n);
-        for (std::size_t i = 0; i < n; ++i) all[i] = i;
-        const Elem det = determinant(L, all, all);
-        if (Ring::is_zero(det))
-            throw EngineError("the linear operator at harmonic " + std::to_string(k) + " is singular at this parameter point");
+        SquareMatrix<Elem> L(n, std::vector<Elem>(n));
+        double hadamard = 1;
+        for (std::size_t r = 0; r < n; ++r) {
+            double row = 0;
+            for (std::size_t c = 0; c < n; ++c) {
+                L[r][c] = ring_.constant(Lk(static_cast<unsigned>(r), static_cast<unsigned>(c)));
+                row += magnitude(L[r][c]);
+            }
+            hadamard *= row;
+        }
+        const Elem det = determinant(L, Ring::zero());
+        const double size = magnitude(det);
+        if (Ring::is_zero(det) || size <= 64.0 * static_cast<double>(n) * unit_roundoff(ring_) * hadamard)
+            singular(k, operator_.determinant(k));
         Solver s;
         s.inverse_denominator = ring_.constant(1 / Ring::to_ex(det));
-        s.numerator.assign(n, std::vector<Elem>(n, Ring::zero()));
+        s.numerator = adjugate(L, Ring::zero(), ring_.rational(1, 1));
+        s.numerator_magnitude.assign(n, std::vector<double>(n));
         for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = 0; j < n; ++j) {
-                // adj(L)_{ij} = (-1)^{i+j} det(L without row j and column i)
-                std::vector<std::size_t> rows, cols;
-                for (std::size_t r = 0; r < n; ++r) if (r != j) rows.push_back(r);
-                for (std::size_t c = 0; c < n; ++c) if (c != i) cols.push_back(c);
-                const Elem minor = n == 1 ? ring_.rational(1, 1) : determinant(L, rows, cols);
-                s.numerator[i][j] = (i + j) % 2 ? Ring::zero() - minor : minor;
-            }
+            for (std::size_t c = 0; c < n; ++c) s.numerator_magnitude[i][c] = magnitude(s.numerator[i][c]);
+        s.magnitude_scale = std::max(1.0, hadamard / size) / size;
         return s;
     }
 
-    // Determinant of the submatrix of L on the given rows and columns
-    // (Laplace expansion along the first row: the operators are 2x2 to 4x4).
-    static Elem determinant(const std::vector<std::vector<Elem>>& L, const std::vector<std::size_t>& rows,
-                            const std::vector<std::size_t>& cols) {
-        if (rows.size() == 1) return L[rows[0]][cols[0]];
-        Elem det = Ring::zero();
-        const std::vector<std::size_t> rest(rows.begin() + 1, rows.end());
-        for (std::size_t c = 0; c < cols.size(); ++c) {
-            std::vector<std::size_t> sub;
-            for (std::size_t cc = 0; cc < cols.size(); ++cc) if (cc != c) sub.push_back(cols[cc]);
-            const Elem term = L[rows[0]][cols[c]] * determinant(L, rest, sub);
-            det = c % 2 ? det - term : det + term;
+    // Nodes on the longest path from an input to a root, and the widest sum.
+    int longest_path() {
+        const auto& nodes = graph_.nodes();
+        std::vector<int> depth(nodes.size(), 1);
+        int longest = 1;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            for (int a : nodes[i].args) depth[i] = std::max(depth[i], depth[static_cast<std::size_t>(a)] + 1);
+            if (nodes[i].partner >= 0 && static_cast<std::size_t>(nodes[i].partner) < i)
+                depth[i] = std::max(depth[i], depth[static_cast<std::size_t>(nodes[i].partner)] + 1);
+            widest_sum_ = std::max(widest_sum_, nodes[i].args.size());
+            longest = std::max(longest, depth[i]);
         }
-        return det;
+        return longest;
     }
-
-    GiNaC::exmap value_map() const { return ring_values(ring_); }
-    template <class R>
-    static GiNaC::exmap ring_values(const R& r) { return r.values(); }
 
     const ExpressionGraph& graph_;
     Ring ring_;
     HarmonicOperator operator_;
     GraphEvaluator<Ring> evaluator_;
     typename GraphEvaluator<Ring>::FunctionSeries functions_;
+    // Floating rings: the magnitudes of the same computation (MagnitudeRing).
+    MagnitudeRing magnitude_ring_;
+    std::optional<GraphEvaluator<MagnitudeRing>> magnitude_evaluator_;
+    typename GraphEvaluator<MagnitudeRing>::FunctionSeries magnitudes_;
+    int rounding_depth_ = 0;
+    std::size_t widest_sum_ = 0;
     std::map<std::size_t, std::vector<bool>> ansatz_mask_;
     std::map<int, Solver> solvers_;
+    std::set<int> checked_;
     long order_ = -1;
 };
 

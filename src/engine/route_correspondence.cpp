@@ -11,13 +11,13 @@ namespace {
 const ex& symbol_named(const Model& m, const std::string& name) {
     const auto it = m.symbols().find(name);
     if (it == m.symbols().end() || !is_a<symbol>(it->second))
-        throw std::invalid_argument("model " + m.name + " has no parameter " + name);
+        throw std::invalid_argument("model " + m.name() + " has no parameter " + name);
     return it->second;
 }
 
 // Harmonic k of `name` at every order in cos - i sin form.
 std::vector<ex> complex_harmonic(const Derivation& d, const std::string& name, int k) {
-    if (!d.series.count(name)) throw std::invalid_argument("model " + d.model->name + " has no series " + name);
+    if (!d.series.count(name)) throw std::invalid_argument("model " + d.model->name() + " has no series " + name);
     std::vector<ex> z;
     for (int j = 0; j <= d.order; ++j) z.push_back(d.cos_coefficient(name, j, k) - I * d.sin_coefficient(name, j, k));
     return z;
@@ -29,21 +29,21 @@ RouteCorrespondence::RouteCorrespondence(const Derivation& tuned, const Derivati
     : tuned_(tuned), forced_(forced), K_(std::min(tuned.order, forced.order)), c_forced_symbol_(ordering + "_forced") {
     const Model& mt = *tuned.model;
     const Model& mf = *forced.model;
-    if (!mt.forcing) throw std::invalid_argument("model " + mt.name + " declares no forcing output");
+    if (!mt.forcing()) throw std::invalid_argument("model " + mt.name() + " declares no forcing output");
     if (K_ < 1) throw std::invalid_argument("route correspondence needs order >= 1");
     c_tuned_ = symbol_named(mt, ordering);
     // The forced derivation's symbols become the tuned model's, except the
     // ordering constant, which is a different number (c' = c/Q).
-    for (const auto& p : mf.parameters)
+    for (const auto& p : mf.parameters())
         forced_to_tuned_[p.symbol] = p.name == ordering ? ex(c_forced_symbol_) : symbol_named(mt, p.name);
-    for (const auto& a : mf.angles)
+    for (const auto& a : mf.angles())
         forced_to_tuned_[a.tan_symbol] = symbol_named(mt, a.tan_symbol.get_name());
 
-    const ex scale = mt.forcing_scale.subs(tuned.point.substitutions());
+    const ex scale = mt.forcing_scale().subs(tuned.point.substitutions());
     PowerSeries A(K_ - 1), B(K_ - 1);  // A/eta, B/eta
     for (int j = 1; j <= K_; ++j) {
-        A[j - 1] = normal(tuned.cos_coefficient(*mt.forcing, j, 1) / scale);
-        B[j - 1] = normal(tuned.sin_coefficient(*mt.forcing, j, 1) / scale);
+        A[j - 1] = normal(tuned.cos_coefficient(*mt.forcing(), j, 1) / scale);
+        B[j - 1] = normal(tuned.sin_coefficient(*mt.forcing(), j, 1) / scale);
     }
     Q_ = A * A + B * B;
     P_ = (B + A * I).normalized();

@@ -1,9 +1,13 @@
 #include "model/model.h"
 
+#include "base/errors.h"
+#include "model/canonical_print.h"
+#include "model/parameter_point.h"
+
+#include <cctype>
 #include <fstream>
-#include <regex>
+#include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace bristlebot {
 
@@ -11,220 +15,731 @@ using namespace GiNaC;
 
 namespace {
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
+// Names a model may not declare: GiNaC's constants (the parser would read
+// them as numbers), the time variable, the functions of the language and
+// GiNaC's other function names (a parameter named like a function would
+// shadow it in some places and not in others).
+const std::set<std::string>& reserved_names() {
+    static const std::set<std::string> names{
+        "Pi", "I", "Euler", "Catalan", "pi", "tau", "sin", "cos", "tan", "exp", "log", "sqrt", "pow", "abs",
+        "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "lgamma", "tgamma",
+        "beta", "psi", "zeta", "factorial", "binomial", "csgn", "step", "Li", "Li2", "Order", "conjugate",
+        "real_part", "imag_part", "eta_", "H", "G", "S", "zetaderiv", "lst", "diff", "series"};
+    return names;
 }
 
-// Joins continuation lines and strips comments; keeps line numbers for errors.
-std::vector<std::pair<int, std::string>> statements(const std::string& text) {
-    std::vector<std::pair<int, std::string>> out;
-    std::istringstream in(text);
-    std::string line, pending;
+// The functions the language knows (docs/models.md, "Functions").
+const std::set<std::string>& language_functions() {
+    static const std::set<std::string> names{"sin", "cos", "exp", "log", "sqrt"};
+    return names;
+}
+
+bool identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+std::string trim(const std::string& s) {
+    std::size_t b = 0, e = s.size();
+    while (b < e && space(s[b])) ++b;
+    while (e > b && space(s[e - 1])) --e;
+    return s.substr(b, e - b);
+}
+
+// A piece of user text fit for a one-line message: printable, at most 60 characters.
+std::string quote(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if (u >= 32 && u < 127) out += c;
+        else out += '?';
+        if (out.size() >= 60) return "'" + out + "...'";
+    }
+    return "'" + out + "'";
+}
+
+std::string str(const ex& e) {
+    std::ostringstream s;
+    s << e;
+    return s.str();
+}
+
+struct Statement {
+    int line = 0;
+    std::string keyword, rest;  // the first word, the rest (trimmed)
+};
+
+// Joins continuation lines and strips comments; keeps the first line of
+// each statement for messages. A plain scan: no regular expressions on user text.
+std::vector<Statement> split_statements(const std::string& text, const std::string& file) {
+    std::vector<Statement> out;
+    std::string pending;
     int number = 0, start = 0;
-    while (std::getline(in, line)) {
+    std::size_t pos = 0;
+    auto flush = [&] {
+        const std::string s = trim(pending);
+        pending.clear();
+        if (s.empty()) return;
+        Statement st;
+        st.line = start;
+        std::size_t i = 0;
+        while (i < s.size() && !space(s[i])) ++i;
+        st.keyword = s.substr(0, i);
+        st.rest = trim(s.substr(i));
+        out.push_back(std::move(st));
+    };
+    while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(pos, end - pos);
+        pos = end + 1;
         ++number;
         const auto hash = line.find('#');
-        if (hash != std::string::npos) line = line.substr(0, hash);
+        if (hash != std::string::npos) line.resize(hash);
         line = trim(line);
         if (pending.empty()) start = number;
-        if (!line.empty() && line.back() == '\\') {
-            pending += line.substr(0, line.size() - 1) + " ";
-            continue;
-        }
+        const bool continued = !line.empty() && line.back() == '\\';
+        if (continued) line.pop_back();
         pending += line;
-        if (!trim(pending).empty()) out.emplace_back(start, trim(pending));
-        pending.clear();
+        pending += ' ';
+        if (pending.size() > ModelLimits::max_statement)
+            throw ModelError(file + ":" + std::to_string(start) + ": statement longer than " +
+                             std::to_string(ModelLimits::max_statement) + " characters");
+        if (!continued) flush();
+        if (end == text.size()) break;
     }
-    if (!trim(pending).empty()) out.emplace_back(start, trim(pending));
+    flush();
     return out;
 }
 
 }  // namespace
 
+// Reads a model in three passes, so that statements may come in any order:
+// declarations (names), then the derivative symbols every expression needs
+// (created once), then expressions and the statements that refer to names.
 class ModelReader {
 public:
-    explicit ModelReader(Model& m) : m_(m) {}
+    ModelReader(Model& m, const std::string& file) : m_(m), file_(file) { m_.source_ = file; }
 
-    void statement(const std::string& s) {
-        std::smatch g;
-        static const std::regex model_re(R"(model\s+(\w+)\s*(?:\"([^\"]*)\")?)");
-        static const std::regex small_re(R"(small\s+(\w+))");
-        static const std::regex param_re(R"(parameter\s+(\w+)\s+(>\s*0|real))");
-        static const std::regex angle_re(
-            R"(angle\s+(\w+)\s+in\s+\(0,\s*pi/2\)\s*:\s*sin\s+(\w+)\s*,\s*cos\s+(\w+)\s*,\s*tan\s+(\w+))");
-        static const std::regex let_re(R"(let\s+(\w+)\s*=\s*(.+))");
-        static const std::regex unknown_re(R"(unknown\s+(\w+)\s*=\s*(.+))");
-        static const std::regex ansatz_re(R"(ansatz\s+(\w+)\s*=\s*(.+))");
-        static const std::regex equation_re(R"(equation\s+(.+))");
-        static const std::regex output_re(R"(output\s+(\w+)\s*=\s*(.+))");
-        static const std::regex tune_re(
-            R"(tune\s+(\w+)\s+harmonics\s*>=\s*(\d+)\s+so\s+that\s+(\w+)\s+harmonics\s*>=\s*(\d+)\s+vanish)");
-        static const std::regex velocity_re(R"(velocity\s+(\w+))");
-        static const std::regex forcing_re(R"(forcing\s+(\w+)\s+scale\s+(.+))");
-        static const std::regex reversal_re(R"(reversal\s+(\w+)\s+at\s+(\S+)\s+with\s+(\w+)\s*=\s*(.+))");
-
-        if (std::regex_match(s, g, model_re)) {
-            m_.name = g[1];
-            m_.title = g[2];
-        } else if (std::regex_match(s, g, small_re)) {
-            m_.small = realsymbol(g[1]);
-            define(g[1], m_.small);
-        } else if (std::regex_match(s, g, param_re)) {
-            Parameter p{g[1], realsymbol(g[1]), g[2].str() != "real"};
-            define(p.name, p.symbol);
-            m_.parameters.push_back(p);
-        } else if (std::regex_match(s, g, angle_re)) {
-            AngleParameter a{g[1], realsymbol(g[1]), realsymbol(g[2]), realsymbol(g[3]), realsymbol(g[4])};
-            define(a.name, a.symbol);
-            define(g[2], a.sin_symbol);
-            define(g[3], a.cos_symbol);
-            define(g[4], a.tan_symbol);
-            m_.angles.push_back(a);
-        } else if (std::regex_match(s, g, let_re)) {
-            define(g[1], parse(g[2]));
-        } else if (std::regex_match(s, g, unknown_re)) {
-            FunctionDecl f{g[1], true, parse(g[2]), 0};
-            declare_function(f);
-        } else if (std::regex_match(s, g, ansatz_re)) {
-            FunctionDecl f{g[1], false, 0, parse(g[2])};
-            declare_function(f);
-        } else if (std::regex_match(s, g, equation_re)) {
-            m_.equations.push_back(parse(g[1]));
-        } else if (std::regex_match(s, g, output_re)) {
-            m_.outputs.push_back(Output{g[1], parse(g[2])});
-        } else if (std::regex_match(s, g, tune_re)) {
-            if (g[2] != g[4]) throw std::runtime_error("tune: both harmonic bounds must agree");
-            Tuning t{g[1], g[3], std::stoi(g[2])};
-            const FunctionDecl* f = m_.function(t.function);
-            if (!f || f->unknown) throw std::runtime_error("tune: '" + t.function + "' is not an ansatz");
-            if (!m_.output(t.output)) throw std::runtime_error("tune: '" + t.output + "' is not an output");
-            if (t.min_harmonic < 1) throw std::runtime_error("tune: harmonic bound must be >= 1");
-            m_.tunings.push_back(t);
-        } else if (std::regex_match(s, g, velocity_re)) {
-            if (!m_.function(g[1])) throw std::runtime_error("velocity: unknown function " + g[1].str());
-            m_.velocity = g[1];
-        } else if (std::regex_match(s, g, forcing_re)) {
-            if (!m_.output(g[1]) && !m_.function(g[1]))
-                throw std::runtime_error("forcing: unknown output " + g[1].str());
-            m_.forcing = g[1];
-            m_.forcing_scale = parse(g[2]);
-        } else if (std::regex_match(s, g, reversal_re)) {
-            m_.reversal = Reversal{g[1], parse(g[2]), g[3], parse(g[4]), g[4]};
-        } else {
-            throw std::runtime_error("cannot read statement: " + s);
-        }
+    void read(const std::string& text) {
+        const std::vector<Statement> all = split_statements(text, file_);
+        for (const Statement& s : all) declare(s);
+        if (m_.name_.empty()) fail(0, "missing 'model NAME' statement");
+        if (!small_line_) fail(0, "missing 'small NAME' statement (the expansion parameter)");
+        create_derivative_symbols(all);
+        for (const Statement& s : all) define(s);
+        check_model(all);
     }
 
 private:
-    void define(const std::string& name, const ex& value) {
-        if (m_.table_.count(name)) throw std::runtime_error("name defined twice: " + name);
-        m_.table_[name] = value;
+    [[noreturn]] void fail(int line, const std::string& what) const {
+        throw ModelError(line > 0 ? file_ + ":" + std::to_string(line) + ": " + what : file_ + ": " + what);
     }
-    void declare_function(const FunctionDecl& f) {
-        define(f.name, m_.derivative_symbol(f.name, 0));
-        m_.functions.push_back(f);
+
+    // --- the statement grammar: a cursor over one statement ---
+    struct Cursor {
+        const ModelReader& r;
+        const Statement& s;
+        std::size_t i = 0;
+        void skip() {
+            while (i < s.rest.size() && space(s.rest[i])) ++i;
+        }
+        bool done() {
+            skip();
+            return i >= s.rest.size();
+        }
+        std::string name(const char* what) {
+            skip();
+            const std::size_t b = i;
+            if (i < s.rest.size() && identifier_start(s.rest[i]))
+                while (i < s.rest.size() && identifier_char(s.rest[i])) ++i;
+            if (i == b) r.fail(s.line, s.keyword + ": expected " + what + (done() ? " at the end" : " at " + quote(s.rest.substr(i))));
+            return s.rest.substr(b, i - b);
+        }
+        bool accept(const std::string& literal) {
+            skip();
+            if (s.rest.compare(i, literal.size(), literal) != 0) return false;
+            // A word must end at a word boundary.
+            if (identifier_char(literal.back()) && i + literal.size() < s.rest.size() &&
+                identifier_char(s.rest[i + literal.size()]))
+                return false;
+            i += literal.size();
+            return true;
+        }
+        void expect(const std::string& literal) {
+            if (!accept(literal))
+                r.fail(s.line, s.keyword + ": expected '" + literal + "'" +
+                                   (done() ? " at the end" : " at " + quote(s.rest.substr(i))));
+        }
+        long integer() {
+            skip();
+            const std::size_t b = i;
+            while (i < s.rest.size() && std::isdigit(static_cast<unsigned char>(s.rest[i]))) ++i;
+            if (i == b || i - b > 6) r.fail(s.line, s.keyword + ": expected a (small) non-negative integer");
+            return std::stol(s.rest.substr(b, i - b));
+        }
+        // The rest up to the word `stop` (or the end), trimmed.
+        std::string until(const std::string& stop) {
+            skip();
+            std::size_t j = i;
+            while (j < s.rest.size()) {
+                if ((j == 0 || !identifier_char(s.rest[j - 1])) && s.rest.compare(j, stop.size(), stop) == 0 &&
+                    (j + stop.size() >= s.rest.size() || !identifier_char(s.rest[j + stop.size()])))
+                    break;
+                ++j;
+            }
+            const std::string out = trim(s.rest.substr(i, j - i));
+            i = j;
+            if (out.empty()) r.fail(s.line, s.keyword + ": expected an expression");
+            return out;
+        }
+        std::string rest() { return until("\x01"); }
+        void end() {
+            if (!done()) r.fail(s.line, s.keyword + ": unexpected text " + quote(s.rest.substr(i)));
+        }
+    };
+
+    void declare_name(const std::string& name, int line, const std::string& kind) {
+        if (reserved_names().count(name)) fail(line, "'" + name + "' is a reserved name (a constant, a function or tau): choose another name for this " + kind);
+        if (name.find("__") != std::string::npos || name.back() == '_')
+            fail(line, "'" + name + "': names may not contain '__' or end in '_' (reserved for internal symbols)");
+        auto it = declared_.find(name);
+        if (it != declared_.end())
+            fail(line, "'" + name + "' is already declared (line " + std::to_string(it->second) + ")");
+        declared_[name] = line;
     }
-    ex parse(const std::string& text) {
-        // f'' and f' become the derivative symbols f__d2, f__d1.
-        static const std::regex prime_re(R"((\w+)('+))");
+
+    // Pass 1: names and the statements without expressions.
+    void declare(const Statement& s) {
+        Cursor c{*this, s};
+        const std::string& k = s.keyword;
+        if (k == "model") {
+            if (!m_.name_.empty()) fail(s.line, "model: a second 'model' statement");
+            m_.name_ = c.name("a model name");
+            if (!c.done()) {
+                c.expect("\"");
+                const std::size_t close = s.rest.find('"', c.i);
+                if (close == std::string::npos) fail(s.line, "model: the title has no closing '\"'");
+                m_.title_ = s.rest.substr(c.i, close - c.i);
+                c.i = close + 1;
+            }
+            c.end();
+        } else if (k == "small") {
+            if (small_line_) fail(s.line, "small: a second 'small' statement (line " + std::to_string(small_line_) + ")");
+            const std::string n = c.name("the name of the small parameter");
+            c.end();
+            declare_name(n, s.line, "small parameter");
+            m_.small_ = realsymbol(n);
+            m_.table_[n] = m_.small_;
+            small_line_ = s.line;
+        } else if (k == "parameter") {
+            const std::string n = c.name("a parameter name");
+            bool positive = false;
+            if (c.accept(">")) {
+                c.expect("0");
+                positive = true;
+            } else if (!c.accept("real")) {
+                fail(s.line, "parameter " + n + ": expected '> 0' or 'real'");
+            }
+            c.end();
+            declare_name(n, s.line, "parameter");
+            m_.parameters_.push_back(Parameter{n, realsymbol(n), positive});
+            m_.table_[n] = m_.parameters_.back().symbol;
+        } else if (k == "angle") {
+            const std::string n = c.name("an angle name");
+            for (const char* lit : {"in", "(", "0", ",", "pi", "/", "2", ")", ":", "sin"}) c.expect(lit);
+            const std::string sn = c.name("the name of its sine");
+            c.expect(",");
+            c.expect("cos");
+            const std::string cn = c.name("the name of its cosine");
+            c.expect(",");
+            c.expect("tan");
+            const std::string tn = c.name("the name of its tangent");
+            c.end();
+            for (const std::string& x : {n, sn, cn, tn}) declare_name(x, s.line, "angle");
+            m_.angles_.push_back(AngleParameter{n, realsymbol(n), realsymbol(sn), realsymbol(cn), realsymbol(tn)});
+            const AngleParameter& a = m_.angles_.back();
+            m_.table_[n] = a.symbol;
+            m_.table_[sn] = a.sin_symbol;
+            m_.table_[cn] = a.cos_symbol;
+            m_.table_[tn] = a.tan_symbol;
+        } else if (k == "let" || k == "unknown" || k == "ansatz" || k == "output") {
+            const std::string n = c.name("a name");
+            c.expect("=");
+            const std::string text = c.rest();
+            declare_name(n, s.line, k == "let" ? "abbreviation" : k == "output" ? "output" : "function");
+            if (k == "let") lets_[n] = Let{s.line, text};
+            if (k == "unknown" || k == "ansatz") {
+                FunctionDecl f;
+                f.name = n;
+                f.unknown = k == "unknown";
+                m_.functions_.push_back(f);
+            }
+            if (k == "output") m_.outputs_.push_back(Output{n, 0});
+        } else if (k == "equation") {
+            c.rest();
+        } else if (k == "tune") {
+            Tuning t;
+            t.function = c.name("an ansatz name");
+            c.expect("harmonics");
+            c.expect(">=");
+            const long k1 = c.integer();
+            for (const char* lit : {"so", "that"}) c.expect(lit);
+            t.output = c.name("an output name");
+            c.expect("harmonics");
+            c.expect(">=");
+            const long k2 = c.integer();
+            c.expect("vanish");
+            c.end();
+            if (k1 != k2) fail(s.line, "tune: both harmonic bounds must agree (" + std::to_string(k1) + " and " + std::to_string(k2) + ")");
+            if (k1 < 1) fail(s.line, "tune: the harmonic bound must be >= 1");
+            if (k1 > ModelLimits::max_harmonic) fail(s.line, "tune: the harmonic bound is larger than " + std::to_string(ModelLimits::max_harmonic));
+            t.min_harmonic = static_cast<int>(k1);
+            m_.tunings_.push_back(t);
+            tuning_lines_.push_back(s.line);
+        } else if (k == "velocity") {
+            if (m_.velocity_) fail(s.line, "velocity: a second 'velocity' statement");
+            m_.velocity_ = c.name("a function name");
+            c.end();
+            velocity_line_ = s.line;
+        } else if (k == "forcing") {
+            if (m_.forcing_) fail(s.line, "forcing: a second 'forcing' statement");
+            m_.forcing_ = c.name("an output or function name");
+            c.expect("scale");
+            c.rest();
+            forcing_line_ = s.line;
+        } else if (k == "reversal") {
+            if (m_.reversal_) fail(s.line, "reversal: a second 'reversal' statement");
+            Reversal r;
+            r.parameter = c.name("a parameter name");
+            c.expect("at");
+            c.until("with");
+            c.expect("with");
+            r.eliminated = c.name("a parameter name");
+            c.expect("=");
+            r.elimination_text = c.rest();
+            m_.reversal_ = r;
+            reversal_line_ = s.line;
+        } else if (k == "example") {
+            if (example_line_) fail(s.line, "example: a second 'example' statement");
+            std::string point;
+            for (char ch : s.rest)
+                if (!space(ch)) point += ch;
+            if (point.empty()) fail(s.line, "example: expected NAME=VALUE,...");
+            m_.example_point_ = point;
+            example_line_ = s.line;
+        } else {
+            fail(s.line, "unknown statement " + quote(k) +
+                             " (statements: model, small, parameter, angle, let, unknown, ansatz, equation, output, "
+                             "tune, velocity, forcing, reversal, example)");
+        }
+    }
+
+    // Pass 2: every f', f'', ... written anywhere, so that each function's
+    // derivative symbols exist before any expression is parsed.
+    void create_derivative_symbols(const std::vector<Statement>& all) {
+        std::map<std::string, int> highest;
+        for (const auto& f : m_.functions_) highest[f.name] = 2;
+        for (const Statement& s : all) {
+            const std::string& t = s.rest;
+            for (std::size_t i = 0; i < t.size();) {
+                if (!identifier_start(t[i]) || (i > 0 && identifier_char(t[i - 1]))) {
+                    ++i;
+                    continue;
+                }
+                std::size_t j = i;
+                while (j < t.size() && identifier_char(t[j])) ++j;
+                std::size_t p = j;
+                while (p < t.size() && t[p] == '\'') ++p;
+                if (p > j && s.keyword != "model") {
+                    const std::string n = t.substr(i, j - i);
+                    if (!highest.count(n)) fail(s.line, quote(n + std::string(p - j, '\'')) + ": " + n + " is not a function of tau (declare it with 'unknown' or 'ansatz')");
+                    const int m = static_cast<int>(p - j);
+                    if (m > ModelLimits::max_derivative) fail(s.line, "derivative of order " + std::to_string(m) + " of " + n + " (at most " + std::to_string(ModelLimits::max_derivative) + ")");
+                    highest[n] = std::max(highest[n], m);
+                }
+                i = p;
+            }
+        }
+        for (const auto& f : m_.functions_) {
+            auto& syms = m_.derivatives_[f.name];
+            for (int m = 0; m <= highest[f.name]; ++m) {
+                const std::string printed = m == 0 ? f.name : f.name + std::string(static_cast<std::size_t>(m), '\'');
+                syms.emplace_back(m == 0 ? f.name : f.name + "__d" + std::to_string(m), printed);
+            }
+            m_.table_[f.name] = syms[0];
+        }
+    }
+
+    // Pass 3: expressions, and the statements that refer to other names.
+    void define(const Statement& s) {
+        Cursor c{*this, s};
+        const std::string& k = s.keyword;
+        if (k == "unknown" || k == "ansatz") {
+            const std::string n = c.name("");
+            c.expect("=");
+            const std::string text = c.rest();
+            const ex e = parse(text, s.line);
+            FunctionDecl& f = m_.functions_[static_cast<std::size_t>(m_.function_index(n))];
+            if (f.unknown) {
+                if (depends_on_functions(e) || e.has(m_.small_) || e.has(m_.tau_))
+                    fail(s.line, "unknown " + n + ": the zero-order value must be a constant (parameters and numbers only)");
+                f.zero_order = e;
+            } else {
+                if (depends_on_functions(e)) fail(s.line, "ansatz " + n + ": the ansatz may not depend on functions of tau");
+                if (e.subs(m_.small_ == 0).has(m_.tau_))
+                    fail(s.line, "ansatz " + n + ": must be constant at order 0 (tau may appear only multiplied by " + m_.small_.get_name() + ")");
+                f.fixed_part = e;
+            }
+        } else if (k == "equation") {
+            m_.equations_.push_back(parse(c.rest(), s.line));
+            m_.equation_lines_.push_back(s.line);
+        } else if (k == "output") {
+            const std::string n = c.name("");
+            c.expect("=");
+            const ex e = parse(c.rest(), s.line);
+            for (auto& o : m_.outputs_)
+                if (o.name == n) o.expression = e;
+        } else if (k == "let") {
+            resolve_let(c.name(""));
+        } else if (k == "forcing") {
+            c.name("");
+            c.expect("scale");
+            m_.forcing_scale_ = parse(c.rest(), s.line);
+        } else if (k == "reversal") {
+            Reversal& r = *m_.reversal_;
+            for (const std::string& n : {r.parameter, r.eliminated})
+                if (!m_.parameter_symbol(n)) fail(s.line, "reversal: '" + n + "' is not a parameter");
+            c.name("");
+            c.expect("at");
+            r.at = parse(c.until("with"), s.line);
+            r.elimination = parse(r.elimination_text, s.line);
+        }
+    }
+
+    void check_model(const std::vector<Statement>&) {
+        if (m_.equations_.empty()) fail(0, "no 'equation' statement");
+        std::size_t unknowns = 0;
+        for (const auto& f : m_.functions_) unknowns += f.unknown ? 1 : 0;
+        if (m_.equations_.size() != unknowns)
+            fail(0, std::to_string(m_.equations_.size()) + " equation" + (m_.equations_.size() == 1 ? "" : "s") + " for " +
+                        std::to_string(unknowns) + " unknown function" + (unknowns == 1 ? "" : "s") +
+                        " (the model needs one equation per unknown)");
+        for (std::size_t i = 0; i < m_.tunings_.size(); ++i) {
+            const Tuning& t = m_.tunings_[i];
+            const int line = tuning_lines_[i];
+            const FunctionDecl* f = m_.function(t.function);
+            if (!f || f->unknown) fail(line, "tune: '" + t.function + "' is not an ansatz");
+            const Output* o = m_.output(t.output);
+            if (!o) fail(line, "tune: '" + t.output + "' is not an output");
+            if (!reaches(t.function, o->expression))
+                fail(line, "tune: output " + t.output + " does not depend on ansatz " + t.function +
+                               " (directly or through the equations), so tuning " + t.function + " cannot fix it");
+        }
+        if (m_.velocity_ && !m_.function(*m_.velocity_))
+            fail(velocity_line_, "velocity: '" + *m_.velocity_ + "' is not a function (unknown or ansatz)");
+        if (m_.forcing_ && !m_.output(*m_.forcing_) && !m_.function(*m_.forcing_))
+            fail(forcing_line_, "forcing: '" + *m_.forcing_ + "' is not an output or a function");
+        if (m_.reversal_) {
+            const Reversal& r = *m_.reversal_;
+            if (!m_.parameter_symbol(r.parameter)) fail(reversal_line_, "reversal: '" + r.parameter + "' is not a parameter");
+            if (!m_.parameter_symbol(r.eliminated)) fail(reversal_line_, "reversal: '" + r.eliminated + "' is not a parameter");
+            if (r.parameter == r.eliminated) fail(reversal_line_, "reversal: the parameter and the eliminated parameter must differ");
+            if (!m_.velocity_) fail(reversal_line_, "reversal: needs a 'velocity' statement (the sign change of its mean)");
+            if (r.elimination.has(*m_.parameter_symbol(r.eliminated)))
+                fail(reversal_line_, "reversal: the expression for " + r.eliminated + " may not contain " + r.eliminated);
+        }
+        if (example_line_) {
+            try {
+                ParameterPoint::parse(m_.example_point_, m_);
+            } catch (const Error& e) {
+                fail(example_line_, std::string("example: ") + e.what());
+            }
+        }
+    }
+
+    // Whether `e` depends on function f, directly or through an unknown whose
+    // equation couples it to f.
+    bool reaches(const std::string& f, const ex& e) const {
+        std::set<std::string> seen;
+        std::vector<ex> todo{e};
+        while (!todo.empty()) {
+            const ex x = todo.back();
+            todo.pop_back();
+            for (const auto& g : m_.functions_) {
+                if (seen.count(g.name) || !uses(x, g.name)) continue;
+                seen.insert(g.name);
+                if (g.name == f) return true;
+                if (g.unknown)
+                    for (const ex& eq : m_.equations_)
+                        if (uses(eq, g.name)) todo.push_back(eq);
+            }
+        }
+        return false;
+    }
+    bool uses(const ex& e, const std::string& f) const {
+        for (const auto& sym : m_.derivatives_.at(f))
+            if (e.has(sym)) return true;
+        return false;
+    }
+    bool depends_on_functions(const ex& e) const {
+        for (const auto& f : m_.functions_)
+            if (uses(e, f.name)) return true;
+        return false;
+    }
+
+    const ex& resolve_let(const std::string& name) {
+        Let& l = lets_.at(name);
+        if (l.state == 2) return l.value;
+        if (l.state == 1) fail(l.line, "let " + name + " refers to itself (through the abbreviations it uses)");
+        l.state = 1;
+        l.value = parse(l.text, l.line);
+        l.state = 2;
+        m_.table_[name] = l.value;
+        return l.value;
+    }
+
+    // One expression: a hand-written scan checks every name, number,
+    // derivative and exponent and rewrites f' to its derivative symbol; then
+    // GiNaC's parser reads the checked text, and the result is checked for
+    // the language's rules (tau only in sin/cos(k*tau), exponent bounds).
+    ex parse(const std::string& text, int line) {
+        symtab table;
+        table["Pi"] = Pi;
         std::string out;
-        auto begin = std::sregex_iterator(text.begin(), text.end(), prime_re);
-        std::size_t last = 0;
-        for (auto it = begin; it != std::sregex_iterator(); ++it) {
-            const std::smatch& g = *it;
-            const std::string fn = g[1];
-            const int m = static_cast<int>(g[2].length());
-            if (!m_.function(fn)) throw std::runtime_error("derivative of a non-function: " + fn);
-            const std::string sym = fn + "__d" + std::to_string(m);
-            m_.table_.emplace(sym, m_.derivative_symbol(fn, m));
-            out += text.substr(last, g.position(0) - last) + sym;
-            last = g.position(0) + g.length(0);
+        out.reserve(text.size());
+        int depth = 0;
+        const std::string where = " in " + quote(text);
+        for (std::size_t i = 0; i < text.size();) {
+            const char ch = text[i];
+            if (identifier_start(ch)) {
+                std::size_t j = i;
+                while (j < text.size() && identifier_char(text[j])) ++j;
+                const std::string n = text.substr(i, j - i);
+                std::size_t p = j;
+                while (p < text.size() && text[p] == '\'') ++p;
+                std::size_t q = p;
+                while (q < text.size() && space(text[q])) ++q;
+                const bool call = q < text.size() && text[q] == '(';
+                if (p > j) {  // a derivative f', f'', ...
+                    const int m = static_cast<int>(p - j);
+                    const realsymbol& sym = m_.derivatives_.at(n)[static_cast<std::size_t>(m)];
+                    table[sym.get_name()] = sym;
+                    out += sym.get_name();
+                } else if (call) {
+                    if (!language_functions().count(n))
+                        fail(line, (declared_.count(n) ? "'" + n + "' is not a function" : "unknown function '" + n + "'") +
+                                       " (functions: sin, cos, exp, log, sqrt)" + where);
+                    out += n;
+                } else if (n == "Pi") {
+                    out += n;
+                } else if (lets_.count(n)) {
+                    table[n] = resolve_let(n);
+                    out += n;
+                } else if (m_.table_.count(n)) {
+                    table[n] = m_.table_.at(n);
+                    out += n;
+                } else if (n == "tau") {
+                    table[n] = m_.tau_;
+                    out += n;
+                } else if (language_functions().count(n)) {
+                    fail(line, "function '" + n + "' without an argument" + where);
+                } else {
+                    fail(line, "unknown name '" + n + "'" + where);
+                }
+                i = p;
+            } else if (std::isdigit(static_cast<unsigned char>(ch))) {
+                std::size_t j = i;
+                while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+                if (j < text.size() && (text[j] == '.' || identifier_char(text[j])))
+                    fail(line, "malformed number '" + text.substr(i, j + 1 - i) + "'" +
+                                   (text[j] == '.' ? " (numbers are exact: write a fraction such as 3/2)" : "") + where);
+                out += text.substr(i, j - i);
+                i = j;
+            } else if (ch == '^') {
+                i = exponent(text, i + 1, line, out);
+            } else if (ch == '(' || ch == ')') {
+                depth += ch == '(' ? 1 : -1;
+                if (depth < 0) fail(line, "unbalanced ')'" + where);
+                if (depth > ModelLimits::max_nesting) fail(line, "parentheses nested deeper than " + std::to_string(ModelLimits::max_nesting) + where);
+                out += ch;
+                ++i;
+            } else if (ch == '+' || ch == '-' || ch == '*' || ch == '/' || ch == ',' || space(ch)) {
+                out += ch;
+                ++i;
+            } else if (ch == '\'') {
+                fail(line, "a prime (') must follow a function name" + where);
+            } else {
+                const unsigned char u = static_cast<unsigned char>(ch);
+                fail(line, (u >= 32 && u < 127 ? "unexpected character '" + std::string(1, ch) + "'"
+                                               : "unexpected byte " + std::to_string(u)) + where);
+            }
         }
-        out += text.substr(last);
-        symtab table(m_.table_.begin(), m_.table_.end());
-        table["tau"] = m_.tau;
-        parser reader(table, true);  // strict: unknown names are errors
+        if (depth != 0) fail(line, "unbalanced '('" + where);
+        ex e;
         try {
-            return reader(out);
-        } catch (const std::exception& e) {
-            throw std::runtime_error("cannot parse '" + text + "': " + e.what());
+            parser reader(table, true);  // strict: every name was checked above
+            e = reader(out);
+        } catch (const std::overflow_error&) {
+            fail(line, "division by zero" + where);
+        } catch (const pole_error&) {
+            fail(line, "division by zero" + where);
+        } catch (const std::exception&) {
+            fail(line, "cannot read the expression" + where + " (a missing operand or operator?)");
         }
+        check_expression(e, line, where);
+        return e;
     }
+
+    // x^N, x^-N, x^(N), x^(-N), x^(P/Q), x^(-P/Q): rational exponents only,
+    // bounded, so that no exponent can ask for unbounded work.
+    std::size_t exponent(const std::string& text, std::size_t i, int line, std::string& out) const {
+        auto skip = [&] {
+            while (i < text.size() && space(text[i])) ++i;
+        };
+        auto digits = [&]() -> std::string {
+            const std::size_t b = i;
+            while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+            return text.substr(b, i - b);
+        };
+        const std::string bad = "the exponent of '^' must be a rational number such as 3, -2 or (1/2) with numerator and denominator at most " +
+                                std::to_string(ModelLimits::max_exponent) + " in " + quote(text);
+        auto bounded = [&](const std::string& d) {
+            if (d.empty() || d.size() > 6 || std::stol(d) > ModelLimits::max_exponent) fail(line, bad);
+            return d;
+        };
+        skip();
+        const bool paren = i < text.size() && text[i] == '(';
+        if (paren) ++i, skip();
+        const bool minus = i < text.size() && text[i] == '-';
+        if (minus) ++i, skip();
+        const std::string p = bounded(digits());
+        std::string q = "1";
+        skip();
+        if (paren && i < text.size() && text[i] == '/') {
+            ++i, skip();
+            q = bounded(digits());
+            if (std::stol(q) == 0) fail(line, "division by zero in the exponent in " + quote(text));
+            skip();
+        }
+        if (paren) {
+            if (i >= text.size() || text[i] != ')') fail(line, bad);
+            ++i;
+        }
+        if (!paren && i < text.size() && (text[i] == '.' || text[i] == '^' || identifier_char(text[i]))) fail(line, bad);
+        out += "^(" + std::string(minus ? "-" : "") + p + "/" + q + ")";
+        return i;
+    }
+
+    // tau only in sin(k*tau), cos(k*tau) with 1 <= k <= max_harmonic; powers
+    // bounded after GiNaC's simplification ((x^a)^b = x^(ab)).
+    void check_expression(const ex& e, int line, const std::string& where) {
+        if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) {
+            if (e.op(0).has(m_.tau_)) {
+                const ex arg = expand(e.op(0));
+                const ex k = arg.coeff(m_.tau_, 1);
+                if (!is_a<numeric>(k) || !ex_to<numeric>(k).is_integer() || !arg.is_equal(expand(k * m_.tau_)))
+                    fail(line, "tau may appear only as sin(k*tau) or cos(k*tau) with an integer k (found " + quote(canonical_string(e)) + ")" + where);
+                const numeric kk = abs(ex_to<numeric>(k));
+                if (kk > ModelLimits::max_harmonic)
+                    fail(line, "harmonic " + canonical_string(kk) + " of tau is beyond the limit " + std::to_string(ModelLimits::max_harmonic) + where);
+                m_.max_harmonic_ = std::max(m_.max_harmonic_, static_cast<int>(kk.to_long()));
+                return;
+            }
+        }
+        if (e.is_equal(m_.tau_)) fail(line, "tau may appear only as sin(k*tau) or cos(k*tau)" + where);
+        if (is_a<power>(e) && is_a<numeric>(e.op(1))) {
+            const numeric x = ex_to<numeric>(e.op(1));
+            if (!x.is_rational() || abs(x.numer()) > ModelLimits::max_exponent || x.denom() > ModelLimits::max_exponent)
+                fail(line, "exponent " + canonical_string(x) + " is beyond the limit " + std::to_string(ModelLimits::max_exponent) + where);
+        } else if (is_a<power>(e)) {
+            fail(line, "the exponent of '^' must be a rational number" + where);
+        }
+        if (is_a<function>(e) && !(is_ex_the_function(e, sin) || is_ex_the_function(e, cos) || is_ex_the_function(e, exp) ||
+                                   is_ex_the_function(e, log)))
+            fail(line, "unsupported function " + quote(canonical_string(e)) + where);
+        for (std::size_t i = 0; i < e.nops(); ++i) check_expression(e.op(i), line, where);
+    }
+
+    struct Let {
+        int line = 0;
+        std::string text;
+        int state = 0;  // 0 unread, 1 being read, 2 read
+        ex value;
+    };
+
     Model& m_;
+    std::string file_;
+    std::map<std::string, int> declared_;  // name -> line
+    std::map<std::string, Let> lets_;
+    std::vector<int> tuning_lines_;
+    int small_line_ = 0, velocity_line_ = 0, forcing_line_ = 0, reversal_line_ = 0, example_line_ = 0;
 };
 
 Model Model::from_text(const std::string& text, const std::string& source_name) {
     Model m;
-    ModelReader reader(m);
-    for (const auto& [line, s] : statements(text)) {
-        try {
-            reader.statement(s);
-        } catch (const std::exception& e) {
-            throw std::runtime_error(source_name + ":" + std::to_string(line) + ": " + e.what());
-        }
-    }
-    if (m.name.empty()) throw std::runtime_error(source_name + ": missing 'model' statement");
-    if (m.equations.empty()) throw std::runtime_error(source_name + ": no equations");
+    ModelReader(m, source_name).read(text);
     return m;
 }
 
 Model Model::from_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read model file " + path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ModelError("cannot read model file " + path);
     std::stringstream buf;
     buf << in.rdbuf();
+    if (!in.good() && !in.eof()) throw ModelError("cannot read model file " + path);
     return from_text(buf.str(), path);
 }
 
 const realsymbol& Model::derivative_symbol(const std::string& name, int m) const {
-    auto key = std::make_pair(name, m);
-    auto it = derivatives_.find(key);
-    if (it != derivatives_.end()) return it->second;
-    auto& self = const_cast<Model&>(*this);  // symbols are created lazily, once
-    const std::string printed = m == 0 ? name : name + std::string(static_cast<std::size_t>(m), '\'');
-    return self.derivatives_.emplace(key, realsymbol(m == 0 ? name : name + "__d" + std::to_string(m), printed))
-        .first->second;
+    auto it = derivatives_.find(name);
+    if (it == derivatives_.end() || m < 0 || m >= static_cast<int>(it->second.size()))
+        throw InternalError("no derivative symbol " + name + "^(" + std::to_string(m) + ")");
+    return it->second[static_cast<std::size_t>(m)];
 }
 
 int Model::max_derivative(const std::string& name) const {
-    int m = 0;
-    for (const auto& [key, sym] : derivatives_)
-        if (key.first == name) m = std::max(m, key.second);
-    return m;
+    auto it = derivatives_.find(name);
+    return it == derivatives_.end() ? 0 : static_cast<int>(it->second.size()) - 1;
 }
 
 const FunctionDecl* Model::function(const std::string& name) const {
-    for (const auto& f : functions)
+    for (const auto& f : functions_)
         if (f.name == name) return &f;
     return nullptr;
 }
 
 int Model::function_index(const std::string& name) const {
-    for (std::size_t i = 0; i < functions.size(); ++i)
-        if (functions[i].name == name) return static_cast<int>(i);
+    for (std::size_t i = 0; i < functions_.size(); ++i)
+        if (functions_[i].name == name) return static_cast<int>(i);
     return -1;
 }
 
 const Output* Model::output(const std::string& name) const {
-    for (const auto& o : outputs)
+    for (const auto& o : outputs_)
         if (o.name == name) return &o;
     return nullptr;
 }
 
 const realsymbol* Model::parameter_symbol(const std::string& name) const {
-    for (const auto& p : parameters)
+    for (const auto& p : parameters_)
         if (p.name == name) return &p.symbol;
-    for (const auto& a : angles)
+    for (const auto& a : angles_)
         if (a.tan_symbol.get_name() == name) return &a.tan_symbol;
     return nullptr;
 }
 
+std::string Model::user_string(const ex& e) const {
+    exmap names;
+    for (const auto& [name, syms] : derivatives_)
+        for (std::size_t m = 1; m < syms.size(); ++m) names[syms[m]] = symbol(name + std::string(m, '\''));
+    std::string s = canonical_string(e.subs(names));
+    if (s.size() > 80) s = s.substr(0, 77) + "...";
+    return "'" + s + "'";
+}
+
 ex Model::angles_to_tangent(const ex& e) const {
     ex r = e;
-    for (const auto& a : angles) {
+    for (const auto& a : angles_) {
         const ex s = a.sin_symbol, c = a.cos_symbol, t = a.tan_symbol;
         // sin/cos(angle + x) by the addition theorems.
         exmap rules;
@@ -235,9 +750,11 @@ ex Model::angles_to_tangent(const ex& e) const {
         r = r.subs(rules, subs_options::algebraic);
         r = r.subs(s == t * c);
         if (!normal(r - r.subs(c == 1)).is_zero())
-            throw std::runtime_error("the model depends on angle " + a.name + " other than through its tangent");
+            throw ModelError(source_ + ": the model depends on angle " + a.name + " other than through its tangent " +
+                             a.tan_symbol.get_name());
         r = r.subs(c == 1);
-        if (r.has(a.symbol)) throw std::runtime_error("angle " + a.name + " appears outside sin/cos(" + a.name + " + ...)");
+        if (r.has(a.symbol))
+            throw ModelError(source_ + ": angle " + a.name + " appears outside sin/cos(" + a.name + " + ...)");
     }
     return r;
 }

@@ -1,9 +1,12 @@
-// Model: a perturbation problem as data, read from a .model file under
-// derivations/. It names the small parameter, the parameters and their
-// ranges, the unknown periodic functions of tau with their constant
-// zero-order values, the ansatz functions, the equations (each EXPR = 0),
-// the outputs, and the tuning conditions. Nothing in the engine is
-// specific to one model: it only reads this structure.
+// Model: a perturbation problem as data, read from a .model file (the
+// language is documented in docs/models.md, "Language reference"). It names
+// the small parameter, the parameters and their ranges, the unknown
+// 2pi-periodic functions of tau with their constant zero-order values, the
+// ansatz functions, the equations (each EXPR = 0), the outputs, the tuning
+// conditions and an example parameter point. Nothing in the engine is
+// specific to one model: it only reads this structure. A Model is
+// immutable once loaded; every symbol it hands out (including the symbols
+// of the tau-derivatives f', f'', ...) exists from the end of loading on.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -58,46 +61,90 @@ struct Reversal {
     std::string elimination_text;  // as written in the model file
 };
 
+// Bounds on what a model may ask for (docs/models.md, "Limits"): beyond them
+// a model is rejected at load instead of exhausting time or memory.
+struct ModelLimits {
+    static constexpr long max_exponent = 100;        // |p|, |q| of x^(p/q)
+    static constexpr long max_harmonic = 1000;       // k of sin(k*tau), cos(k*tau)
+    static constexpr std::size_t max_statement = 1 << 20;  // characters of one statement
+    static constexpr int max_nesting = 200;          // depth of parentheses
+    static constexpr int max_derivative = 8;         // primes on one function
+};
+
 class Model {
 public:
+    // Throw ModelError ("FILE:LINE: what is wrong", one line) on any defect.
     static Model from_file(const std::string& path);
     static Model from_text(const std::string& text, const std::string& source_name);
 
-    std::string name, title;
-    GiNaC::realsymbol small{"eta"};
-    GiNaC::realsymbol tau{"tau"};
-    std::vector<Parameter> parameters;
-    std::vector<AngleParameter> angles;
-    std::vector<FunctionDecl> functions;
-    std::vector<GiNaC::ex> equations;
-    std::vector<Output> outputs;
-    std::vector<Tuning> tunings;
-    std::optional<std::string> velocity;
-    std::optional<std::string> forcing;
-    GiNaC::ex forcing_scale = 1;
-    std::optional<Reversal> reversal;
+    const std::string& name() const { return name_; }
+    const std::string& title() const { return title_; }
+    // The file (or name) the model was read from, for messages.
+    const std::string& source() const { return source_; }
+    const GiNaC::realsymbol& small() const { return small_; }
+    const GiNaC::realsymbol& tau() const { return tau_; }
+    const std::vector<Parameter>& parameters() const { return parameters_; }
+    const std::vector<AngleParameter>& angles() const { return angles_; }
+    const std::vector<FunctionDecl>& functions() const { return functions_; }
+    const std::vector<GiNaC::ex>& equations() const { return equations_; }
+    // Line of equation i in the model file (for messages).
+    int equation_line(std::size_t i) const { return equation_lines_[i]; }
+    const std::vector<Output>& outputs() const { return outputs_; }
+    const std::vector<Tuning>& tunings() const { return tunings_; }
+    const std::optional<std::string>& velocity() const { return velocity_; }
+    const std::optional<std::string>& forcing() const { return forcing_; }
+    const GiNaC::ex& forcing_scale() const { return forcing_scale_; }
+    const std::optional<Reversal>& reversal() const { return reversal_; }
+    // The `example` statement's parameter point, as NAME=VALUE,... text
+    // (empty if the model declares none): used when --at is omitted.
+    const std::string& example_point() const { return example_point_; }
+    // The highest harmonic written in the model (k of sin/cos(k*tau)), 0 if none.
+    int max_written_harmonic() const { return max_harmonic_; }
 
     // The symbol standing for the m-th tau-derivative of function `name`
-    // (m = 0: the function itself).
+    // (m = 0: the function itself), 0 <= m <= max_derivative(name).
     const GiNaC::realsymbol& derivative_symbol(const std::string& name, int m) const;
+    // The highest derivative order with a symbol: max(2, highest in the model).
     int max_derivative(const std::string& name) const;
     const FunctionDecl* function(const std::string& name) const;
     int function_index(const std::string& name) const;
     const Output* output(const std::string& name) const;
     // A parameter or angle tangent symbol by user-facing name, or nullptr.
     const GiNaC::realsymbol* parameter_symbol(const std::string& name) const;
-    // All symbols by name (parameters, angle symbols, functions, small, tau).
+    // All symbols by name (parameters, angle symbols, functions, small, 'let's).
     const std::map<std::string, GiNaC::ex>& symbols() const { return table_; }
+
+    // e printed in the user's names (f' for the derivative symbols), in
+    // canonical (run-independent) order: for messages.
+    std::string user_string(const GiNaC::ex& e) const;
 
     // Rewrites sin/cos(angle + x) by the addition theorems and then sin/cos
     // of the angle by its tangent, so expressions depend on angles only
-    // through tan. Throws if an angle survives other than through tan.
+    // through tan. Throws ModelError if an angle survives other than through tan.
     GiNaC::ex angles_to_tangent(const GiNaC::ex& e) const;
 
 private:
+    Model() = default;
+
+    std::string name_, title_, source_;
+    GiNaC::realsymbol small_{"eta"};
+    GiNaC::realsymbol tau_{"tau"};
+    std::vector<Parameter> parameters_;
+    std::vector<AngleParameter> angles_;
+    std::vector<FunctionDecl> functions_;
+    std::vector<GiNaC::ex> equations_;
+    std::vector<int> equation_lines_;
+    std::vector<Output> outputs_;
+    std::vector<Tuning> tunings_;
+    std::optional<std::string> velocity_;
+    std::optional<std::string> forcing_;
+    GiNaC::ex forcing_scale_ = 1;
+    std::optional<Reversal> reversal_;
+    std::string example_point_;
+    int max_harmonic_ = 0;
     std::map<std::string, GiNaC::ex> table_;
-    std::map<std::pair<std::string, int>, GiNaC::realsymbol> derivatives_;
-    GiNaC::ex parse(const std::string& text);
+    // derivatives_[function name][m]
+    std::map<std::string, std::vector<GiNaC::realsymbol>> derivatives_;
     friend class ModelReader;
 };
 

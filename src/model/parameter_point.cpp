@@ -39,8 +39,8 @@ std::string str(const ex& e) {
 
 std::string known_names(const Model& m) {
     std::string s;
-    for (const auto& p : m.parameters) s += (s.empty() ? "" : ", ") + p.name;
-    for (const auto& a : m.angles) s += ", " + a.name + ", " + a.tan_symbol.get_name();
+    for (const auto& p : m.parameters()) s += (s.empty() ? "" : ", ") + p.name;
+    for (const auto& a : m.angles()) s += ", " + a.name + ", " + a.tan_symbol.get_name();
     return s;
 }
 }  // namespace
@@ -67,14 +67,14 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
     }
     for (const auto& [name, v] : given) {
         bool known = false;
-        for (const auto& p : model.parameters)
+        for (const auto& p : model.parameters())
             if (p.name == name) {
                 known = true;
                 if (p.positive && !(v > 0)) throw UsageError(name + " must be > 0 (got " + str(v) + ")");
                 pt.exact_[p.symbol] = v;
                 pt.entries_.push_back({name, v, "given"});
             }
-        for (const auto& a : model.angles) {
+        for (const auto& a : model.angles()) {
             if (name == a.name) {
                 known = true;
                 if (given.count(a.tan_symbol.get_name()))
@@ -95,8 +95,8 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
         if (!known) throw UsageError("unknown parameter '" + name + "' (known: " + known_names(model) + ")");
     }
     // The model's relation between parameters (bristle-bot: xi = lambda*omega^2).
-    if (model.reversal) {
-        const Reversal& r = *model.reversal;
+    if (model.reversal()) {
+        const Reversal& r = *model.reversal();
         const realsymbol* x = model.parameter_symbol(r.eliminated);
         const realsymbol* p = model.parameter_symbol(r.parameter);
         if (x && p) {
@@ -118,11 +118,11 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
     }
     for (const auto& [s, v] : pt.exact_) pt.numeric_[s] = v;
     pt.all_numeric_ = true;
-    for (const auto& p : model.parameters) {
+    for (const auto& p : model.parameters()) {
         const ex v = ex(p.symbol).subs(pt.numeric_);
         pt.all_numeric_ = pt.all_numeric_ && is_a<numeric>(v.evalf());
     }
-    for (const auto& a : model.angles)
+    for (const auto& a : model.angles())
         pt.all_numeric_ = pt.all_numeric_ && is_a<numeric>(ex(a.tan_symbol).subs(pt.numeric_).evalf());
     return pt;
 }

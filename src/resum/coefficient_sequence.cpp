@@ -31,13 +31,13 @@ long double CoefficientSequence::partial_sum(long double eta, std::size_t n_max)
 }
 
 CoefficientSequence mean_sequence(const Derivation& d) {
-    if (!d.model->velocity) throw UsageError("model '" + d.model->name + "' has no velocity statement (no mean series)");
+    if (!d.model->velocity()) throw UsageError("model '" + d.model->name() + "' has no velocity statement (no mean series)");
     std::vector<long double> a;
     for (const auto& e : d.mean_velocity) a.push_back(to_long_double(e));
     long double odd = 0, even = 0;
     for (std::size_t j = 0; j < a.size(); ++j) (j % 2 ? odd : even) = std::max(j % 2 ? odd : even, std::fabs(a[j]));
     CoefficientSequence s;
-    s.name = "mean(" + *d.model->velocity + ")";
+    s.name = "mean(" + *d.model->velocity() + ")";
     s.stride = odd <= 1e-30L * even ? 2 : 1;
     for (std::size_t j = 0; j < a.size(); j += static_cast<std::size_t>(s.stride)) s.b.push_back(a[j]);
     return s;

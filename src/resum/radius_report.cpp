@@ -78,11 +78,11 @@ RadiusReport analyse_radius(const Derivation& d) {
     if (!d.point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter (--at)");
     const Model& m = *d.model;
     RadiusReport r;
-    r.model = m.name;
+    r.model = m.name();
     r.ring = d.ring;
     r.order = d.order;
     for (const auto& e : d.point.entries()) r.parameters.emplace_back(e.name, exact_string(e.value));
-    if (m.velocity) {
+    if (m.velocity()) {
         const CoefficientSequence mean = mean_sequence(d);
         if (static_cast<int>(mean.b.size()) < kMinCoefficients)
             throw UsageError("--order " + std::to_string(d.order) + " is too small for the radius estimators (the mean series needs " +
@@ -93,13 +93,13 @@ RadiusReport analyse_radius(const Derivation& d) {
     } else if (d.order + 1 < kMinCoefficients) {
         throw UsageError("--order must be at least " + std::to_string(kMinCoefficients - 1) + " for the radius estimators");
     }
-    for (const auto& f : m.functions) {
+    for (const auto& f : m.functions()) {
         if (!f.unknown) continue;
         std::vector<CoefficientSequence> samples;
         for (int i = 0; i < kTauSamples; ++i) samples.push_back(point_sequence(d, f.name, 2 * kPi * i / kTauSamples));
         r.series.push_back(analyse(f.name, harmonic_max_sequence(d, f.name), samples));
     }
-    for (const auto& f : m.functions) {
+    for (const auto& f : m.functions()) {
         if (f.unknown || !d.series.count(f.name) || d.series.at(f.name).size() < 2) continue;
         // Leading order n_0 + eta n_1(tau), n_0 constant: positive for eta < n_0 / max|n_1|.
         long double n0 = 0, amp = 0;

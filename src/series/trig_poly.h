@@ -7,7 +7,10 @@
 // exact complex rationals, complex doubles, CLN floats): see rings.h.
 #pragma once
 
+#include "base/errors.h"
+
 #include <algorithm>
+#include <string>
 #include <cstddef>
 #include <vector>
 
@@ -25,9 +28,14 @@ public:
     std::size_t size() const { return c_.size(); }
     bool empty() const { return c_.empty(); }
 
-    // X_k for k >= 0; zero past the stored range.
-    Elem operator[](std::size_t k) const { return k < c_.size() ? c_[k] : Ring::zero(); }
-    Elem& at(std::size_t k) {
+    // X_k for k >= 0; zero past the stored range (a reference to one shared
+    // zero, so reads never copy).
+    const Elem& operator[](std::size_t k) const { return k < c_.size() ? c_[k] : zero_element(); }
+    // X_k within the stored range; InternalError past it (like std::vector::at).
+    const Elem& at(std::size_t k) const { return c_.at(checked(k)); }
+    Elem& at(std::size_t k) { return c_.at(checked(k)); }
+    // X_k for writing: stores zero harmonics up to k first if needed.
+    Elem& grow_to(std::size_t k) {
         if (k >= c_.size()) c_.resize(k + 1, Ring::zero());
         return c_[k];
     }
@@ -104,6 +112,16 @@ public:
     const std::vector<Elem>& coefficients() const { return c_; }
 
 private:
+    static const Elem& zero_element() {
+        static const Elem zero = Ring::zero();
+        return zero;
+    }
+    std::size_t checked(std::size_t k) const {
+        if (k >= c_.size())
+            throw InternalError("harmonic " + std::to_string(k) + " read past the " + std::to_string(c_.size()) +
+                                " stored harmonics");
+        return k;
+    }
     static void nonzero(const TrigPoly& a, std::vector<std::size_t>& index) {
         index.clear();
         for (std::size_t k = 0; k < a.c_.size(); ++k)

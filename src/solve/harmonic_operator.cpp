@@ -1,43 +1,23 @@
 #include "solve/harmonic_operator.h"
 
-#include <stdexcept>
+#include "solve/adjugate.h"
 
 namespace bristlebot {
 
 using namespace GiNaC;
 
-HarmonicOperator::HarmonicOperator(const ExpressionGraph& graph) : graph_(graph) {
-    const Model& m = graph.model();
-    for (std::size_t f = 0; f < m.functions.size(); ++f)
-        if (m.functions[f].unknown) unknowns_.push_back(static_cast<int>(f));
-    for (std::size_t i = 0; i < m.equations.size(); ++i) row_ex_.push_back(graph.equation_expression(i));
-    for (const auto& t : m.tunings) {
-        tuning_row_.push_back(static_cast<int>(row_ex_.size()));
-        row_ex_.push_back(graph.output_expression(t.output));
-        tuning_fn_.push_back(m.function_index(t.function));
-        tuning_min_.push_back(t.min_harmonic);
-    }
-    coefficient_.resize(row_ex_.size());
-    for (std::size_t r = 0; r < row_ex_.size(); ++r) {
-        coefficient_[r].resize(m.functions.size());
-        for (std::size_t f = 0; f < m.functions.size(); ++f) {
-            const int top = std::max(2, m.max_derivative(m.functions[f].name));
-            for (int d = 0; d <= top; ++d)
-                coefficient_[r][f].push_back(graph.linear_coefficient(row_ex_[r], static_cast<int>(f), d));
-        }
-    }
-    if (m.equations.size() != unknowns_.size())
-        throw std::runtime_error("model " + m.name + ": " + std::to_string(m.equations.size()) + " equations for " +
-                                 std::to_string(unknowns_.size()) + " unknown functions");
-}
+HarmonicOperator::HarmonicOperator(LinearCoefficients coefficients, std::size_t equations, std::vector<int> unknowns,
+                                   std::vector<TunedRow> tunings)
+    : coefficient_(std::move(coefficients)), equations_(equations), unknowns_(std::move(unknowns)),
+      tunings_(std::move(tunings)) {}
 
 OperatorLayout HarmonicOperator::layout(int k) const {
     OperatorLayout l;
     l.columns = unknowns_;
-    for (std::size_t t = 0; t < tuning_fn_.size(); ++t)
-        if (k >= tuning_min_[t]) {
-            l.columns.push_back(tuning_fn_[t]);
-            l.tuned_outputs.push_back(graph_.model().tunings[t].output);
+    for (const TunedRow& t : tunings_)
+        if (k >= t.min_harmonic) {
+            l.columns.push_back(t.function);
+            l.tuned_outputs.push_back(t.output);
         }
     return l;
 }
@@ -45,9 +25,9 @@ OperatorLayout HarmonicOperator::layout(int k) const {
 matrix HarmonicOperator::matrix(int k) const {
     const OperatorLayout l = layout(k);
     std::vector<int> rows;
-    for (std::size_t i = 0; i < graph_.model().equations.size(); ++i) rows.push_back(static_cast<int>(i));
-    for (std::size_t t = 0; t < tuning_fn_.size(); ++t)
-        if (k >= tuning_min_[t]) rows.push_back(tuning_row_[t]);
+    for (std::size_t i = 0; i < equations_; ++i) rows.push_back(static_cast<int>(i));
+    for (const TunedRow& t : tunings_)
+        if (k >= t.min_harmonic) rows.push_back(t.row);
     GiNaC::matrix L(static_cast<unsigned>(rows.size()), static_cast<unsigned>(l.columns.size()));
     const ex ik = I * k;
     for (std::size_t r = 0; r < rows.size(); ++r)
@@ -60,28 +40,29 @@ matrix HarmonicOperator::matrix(int k) const {
     return L;
 }
 
+namespace {
+SquareMatrix<ex> entries(const GiNaC::matrix& L) {
+    SquareMatrix<ex> out(L.rows(), std::vector<ex>(L.cols()));
+    for (unsigned r = 0; r < L.rows(); ++r)
+        for (unsigned c = 0; c < L.cols(); ++c) out[r][c] = L(r, c);
+    return out;
+}
+}  // namespace
+
+ex HarmonicOperator::determinant(int k) const {
+    return expand(bristlebot::determinant(entries(matrix(k)), ex(0)));
+}
+
 HarmonicOperator::Inverse HarmonicOperator::inverse(int k) const {
-    const GiNaC::matrix L = matrix(k);
-    const unsigned n = L.rows();
-    const ex det = expand(L.determinant());
+    const SquareMatrix<ex> L = entries(matrix(k));
+    const unsigned n = static_cast<unsigned>(L.size());
+    const ex det = expand(bristlebot::determinant(L, ex(0)));
     const ex det_conj = det.conjugate();
-    GiNaC::matrix adj(n, n);
+    const SquareMatrix<ex> adj = adjugate(L, ex(0), ex(1));
+    GiNaC::matrix numerator(n, n);
     for (unsigned i = 0; i < n; ++i)
-        for (unsigned j = 0; j < n; ++j) {
-            // adj(L)_{ij} = (-1)^{i+j} minor_{ji}
-            GiNaC::matrix minor(n - 1, n - 1);
-            for (unsigned r = 0, rr = 0; r < n; ++r) {
-                if (r == j) continue;
-                for (unsigned c = 0, cc = 0; c < n; ++c) {
-                    if (c == i) continue;
-                    minor(rr, cc++) = L(r, c);
-                }
-                ++rr;
-            }
-            const ex cof = n == 1 ? ex(1) : minor.determinant();
-            adj(i, j) = expand(((i + j) % 2 ? -1 : 1) * cof * det_conj);
-        }
-    return Inverse{adj, expand(det * det_conj), det};
+        for (unsigned j = 0; j < n; ++j) numerator(i, j) = expand(adj[i][j] * det_conj);
+    return Inverse{numerator, expand(det * det_conj), det};
 }
 
 }  // namespace bristlebot

@@ -101,7 +101,7 @@ std::string fmt(double v, int prec = 4) {
 
 const GiNaC::realsymbol& symbol(const Model& m, const std::string& name) {
     const GiNaC::realsymbol* s = m.parameter_symbol(name);
-    if (!s) throw UsageError("model '" + m.name + "' has no parameter '" + name + "' (verify needs the bristle-bot model)");
+    if (!s) throw UsageError("model '" + m.name() + "' has no parameter '" + name + "' (verify needs the bristle-bot model)");
     return *s;
 }
 
@@ -164,8 +164,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     rep.lambda = value(symbol(m, "lambda"));
     rep.omega = value(symbol(m, "omega"));
     rep.c = value(symbol(m, "c"));
-    if (m.angles.empty()) throw UsageError("verify needs the bristle-bot model (an angle parameter)");
-    rep.tan_alpha = value(m.angles.front().tan_symbol);
+    if (m.angles().empty()) throw UsageError("verify needs the bristle-bot model (an angle parameter)");
+    rep.tan_alpha = value(m.angles().front().tan_symbol);
     {
         std::ostringstream os;
         bool first = true;
@@ -292,7 +292,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
         const GiNaC::ex lambda_ex = GiNaC::ex(symbol(m, "lambda")).subs(rpoint.substitutions());
         const GiNaC::ex c_ex = GiNaC::ex(symbol(m, "c")).subs(rpoint.substitutions());
         const double lam = dr.value(lambda_ex), cc = dr.value(c_ex);
-        const double tan_a = dr.value(GiNaC::ex(m.angles.front().tan_symbol).subs(rpoint.substitutions()));
+        const double tan_a = dr.value(GiNaC::ex(m.angles().front().tan_symbol).subs(rpoint.substitutions()));
         const double alpha_r = std::atan(tan_a);
 
         int top = 0;  // highest even p with delta_p

@@ -52,8 +52,8 @@ bool positive_by_form(const ex& e) {
 // Unperturbed equations (r0 = 0) with the angle through tan(alpha).
 std::vector<ex> unperturbed_equations() {
     std::vector<ex> eqs;
-    for (const ex& e : forced().equations)
-        eqs.push_back(normal(forced().angles_to_tangent(e.subs(forced().small == 0))));
+    for (const ex& e : forced().equations())
+        eqs.push_back(normal(forced().angles_to_tangent(e.subs(forced().small() == 0))));
     return eqs;
 }
 

@@ -1,4 +1,4 @@
-#include "emit/canonical_print.h"
+#include "model/canonical_print.h"
 
 #include <algorithm>
 #include <map>
