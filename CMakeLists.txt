@@ -12,6 +12,10 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# FLINT (libflint-dev): the multivariate polynomial arithmetic of the symbolic ring.
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_path(FLINT_INCLUDE_DIR flint/fmpq_mpoly.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
 
 # The engine: model, series algebra, harmonic solve, derivation.
 add_library(bristlebot_engine STATIC
@@ -20,7 +24,7 @@ add_library(bristlebot_engine STATIC
   src/series/denominator_basis.cpp
   src/series/rational_function.cpp
   src/series/rings.cpp
-  src/series/sparse_polynomial.cpp
+  src/series/polynomial.cpp
   src/series/scaled_gaussian.cpp
   src/series/power_series.cpp
   src/engine/expression_graph.cpp
@@ -37,7 +41,8 @@ add_library(bristlebot_engine STATIC
   src/emit/cpp_code.cpp
 )
 target_include_directories(bristlebot_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bristlebot_engine PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(bristlebot_engine PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json ${FLINT_LIBRARY} ${GMP_LIBRARY})
+target_include_directories(bristlebot_engine PUBLIC ${FLINT_INCLUDE_DIR})
 target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")

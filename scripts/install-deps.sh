@@ -7,5 +7,5 @@ SUDO=""
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config python3 \
-  libginac-dev libcln-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev \
+  libginac-dev libcln-dev libflint-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev \
   texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils gnuplot-nox >/dev/null

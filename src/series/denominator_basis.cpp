@@ -44,14 +44,23 @@ const ex& DenominatorBasis::power(std::size_t i, unsigned e) {
     return powers_.emplace(key, value).first->second;
 }
 
-const SparsePolynomial& DenominatorBasis::sparse_power(std::size_t i, unsigned e) {
+const Polynomial& DenominatorBasis::polynomial_power(std::size_t i, unsigned e) {
     auto key = std::make_pair(i, e);
-    auto it = sparse_powers_.find(key);
-    if (it != sparse_powers_.end()) return it->second;
-    SparsePolynomial value = e == 0 ? SparsePolynomial(cln::cl_N(1))
-                                    : e == 1 ? SparsePolynomial::from_ex(factors_[i], variables_)
-                                             : sparse_power(i, e - 1) * sparse_power(i, 1);
-    return sparse_powers_.emplace(key, std::move(value)).first->second;
+    auto it = polynomial_powers_.find(key);
+    if (it != polynomial_powers_.end()) return it->second;
+    Polynomial value;
+    if (e == 0) {
+        fmpq_t one;
+        fmpq_init(one);
+        fmpq_one(one);
+        value = Polynomial(one);
+        fmpq_clear(one);
+    } else if (e == 1) {
+        value = Polynomial::from_ex(factors_[i], variables_);
+    } else {
+        value = polynomial_power(i, e - 1) * polynomial_power(i, 1);
+    }
+    return polynomial_powers_.emplace(key, std::move(value)).first->second;
 }
 
 ex DenominatorBasis::factorize(const ex& p, std::vector<unsigned>& exponents) {

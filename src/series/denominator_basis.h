@@ -6,7 +6,7 @@
 // product of basis powers: adding and multiplying never needs a gcd.
 #pragma once
 
-#include "series/sparse_polynomial.h"
+#include "series/polynomial.h"
 
 #include <ginac/ginac.h>
 
@@ -29,8 +29,8 @@ public:
 
     // factor(i)^e, expanded, cached.
     const GiNaC::ex& power(std::size_t i, unsigned e);
-    // The same as a SparsePolynomial over variables().
-    const SparsePolynomial& sparse_power(std::size_t i, unsigned e);
+    // The same as a Polynomial over variables() (the factors are real).
+    const Polynomial& polynomial_power(std::size_t i, unsigned e);
     VariableSet& variables() { return variables_; }
 
     // Splits a polynomial into a numeric unit and basis powers:
@@ -41,7 +41,7 @@ private:
     std::vector<GiNaC::ex> factors_;
     std::map<GiNaC::ex, std::size_t, GiNaC::ex_is_less> lookup_;
     std::map<std::pair<std::size_t, unsigned>, GiNaC::ex> powers_;
-    std::map<std::pair<std::size_t, unsigned>, SparsePolynomial> sparse_powers_;
+    std::map<std::pair<std::size_t, unsigned>, Polynomial> polynomial_powers_;
     VariableSet variables_;
 };
 

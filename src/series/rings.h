@@ -49,9 +49,7 @@ public:
         : values_(std::move(values)), basis_(std::make_shared<DenominatorBasis>()) {}
 
     static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
-    static Elem times_ik_power(const Elem& x, long k, int m) {
-        return x.times(cln::expt(cln::complex(0, k), m));
-    }
+    static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
     Elem constant(const GiNaC::ex& e) const {
         return RationalFunction::from_ex(e.subs(values_), *basis_);
     }

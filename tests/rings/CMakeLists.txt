@@ -1,0 +1,10 @@
+# Golden files of the exact rings (tests/rings/golden, written by the code
+# before the FLINT rings): same exact values after the rewrite.
+add_executable(test_rings_golden test_golden.cpp)
+target_link_libraries(test_rings_golden PRIVATE bristlebot_engine)
+target_compile_definitions(test_rings_golden PRIVATE GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+foreach(case point1_order8 point1_order16 point1_order32 point2_order8 point2_order24 omega_symbolic_order6
+             symbolic_order4 symbolic_order6)
+  add_test(NAME rings.golden_${case} COMMAND test_rings_golden -tc=${case})
+  set_tests_properties(rings.golden_${case} PROPERTIES TIMEOUT 300)
+endforeach()
