@@ -25,6 +25,7 @@ add_library(bristlebot_engine STATIC
   src/series/rational_function.cpp
   src/series/rings.cpp
   src/series/polynomial.cpp
+  src/series/truncated_series.cpp
   src/series/scaled_gaussian.cpp
   src/series/power_series.cpp
   src/engine/expression_graph.cpp

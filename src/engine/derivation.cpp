@@ -4,6 +4,7 @@
 
 #include "engine/derived_quantities.h"
 #include "engine/perturbation_engine.h"
+#include "series/polynomial.h"
 #include "series/rings.h"
 
 #include <chrono>
@@ -130,14 +131,21 @@ void run(const Ring& ring, Derivation& d) {
     }
 }
 
-// Velocity numerators/denominators with the model's relation substituted,
-// from a symbolic run in which the reversal parameter is free.
-std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
-                                                     const realsymbol& x) {
-    const Reversal& r = *m.reversal;
+// The reversal parameter p, the parameter x eliminated through it, and the
+// values of the others: the point of the reversal series.
+exmap reversal_values(const Derivation& d, const Model& m, const symbol& p, const realsymbol& x) {
     exmap values = d.point.substitutions();
     values.erase(p);
-    values[x] = r.elimination.subs(values);
+    values[x] = m.reversal->elimination.subs(values);
+    return values;
+}
+
+// Velocity numerators/denominators with the model's relation substituted:
+// the symbolic run's own mean velocities (p and x free), or a symbolic run
+// in which p is free.
+std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
+                                                     const realsymbol& x) {
+    const exmap values = reversal_values(d, m, p, x);
     const bool reuse = d.ring == "symbolic" && !d.point.substitutions().count(p) && !d.point.substitutions().count(x);
     std::vector<std::pair<ex, ex>> out;
     if (reuse) {
@@ -158,6 +166,42 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
         out.emplace_back(mean.numerator(), expand(mean.denominator()));
     }
     return out;
+}
+
+// Taylor coefficients about p = at of every mean(w_j), at a point where all
+// other parameters are rational: one derivation in the ring of truncated
+// series in t = p - at. Order j needs its coefficients only through
+// t^(K - j) (see reversal_series), so products of order j are truncated
+// there: the high orders, where the products are many, are the cheap ones.
+// Throws (a message with "rational") when the point is not rational.
+std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const Model& m, const symbol& p,
+                                                      const realsymbol& x) {
+    const symbol t("t");
+    exmap values = reversal_values(d, m, p, x);
+    for (auto& [s, v] : values) v = v.subs(p == m.reversal->at + t);
+    values[p] = m.reversal->at + t;
+    const long K = d.order;
+    TaylorRing ring(values, t, K + 1);
+    ExpressionGraph graph(m);
+    PerturbationEngine<TaylorRing> engine(graph, ring);
+    for (long j = 0; j <= K; ++j) {
+        ring.set_precision(std::max<long>(K - j + 1, 2));
+        engine.solve_to(static_cast<std::size_t>(j));
+    }
+    const std::size_t v = static_cast<std::size_t>(m.function_index(*m.velocity));
+    std::vector<std::vector<ex>> taylor(static_cast<std::size_t>(K) + 1);
+    fmpq_t c;
+    fmpq_init(c);
+    for (long j = 0; j <= K; ++j) {
+        const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
+        if (mean.is_zero()) continue;
+        for (long q = 0; q < mean.precision() && q <= K - j + 1; ++q) {
+            mean.real_coefficient(c, q);
+            taylor[static_cast<std::size_t>(j)].push_back(numeric(to_cl_RA(c)));
+        }
+    }
+    fmpq_clear(c);
+    return taylor;
 }
 
 bool rational_point(const Model& m, const ParameterPoint& pt) {
@@ -216,7 +260,19 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
         const Reversal& r = *model->reversal;
         const realsymbol* p = model->parameter_symbol(r.parameter);
         const realsymbol* x = model->parameter_symbol(r.eliminated);
-        if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+        if (p && x) {
+            const bool symbolic_reuse = d.ring == "symbolic" && !values.count(*p) && !values.count(*x);
+            bool done = false;
+            if (!symbolic_reuse) {
+                try {
+                    d.omega_inv = reversal_series(velocity_taylor_at_point(d, *model, *p, *x), r.at);
+                    done = true;
+                } catch (const std::runtime_error& e) {
+                    if (std::string(e.what()).find("rational") == std::string::npos) throw;
+                }
+            }
+            if (!done) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+        }
     }
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;

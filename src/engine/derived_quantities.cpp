@@ -28,23 +28,40 @@ std::vector<ex> reversal_series(const std::vector<std::pair<ex, ex>>& velocity, 
     while (L < velocity.size() && velocity[L].first.is_zero()) ++L;
     if (L == velocity.size()) return {};
     const std::size_t P = velocity.size() - 1 - L;
-    // T[i][q]: Taylor coefficient q of v_{L+i} about p = at.
-    std::vector<std::vector<ex>> T;
+    const std::size_t Q = std::max<std::size_t>(P, 1);  // the root's slope is always needed
+    std::vector<std::vector<ex>> T(velocity.size());
     for (std::size_t i = 0; i <= P; ++i) {
-        const std::size_t Q = std::max<std::size_t>(P, 1);  // the root's slope is always needed
         const auto num = taylor(velocity[L + i].first, p, at, Q);
         const auto den = taylor(velocity[L + i].second, p, at, Q);
         if (den[0].is_zero()) throw std::runtime_error("velocity is singular at the reversal point");
-        std::vector<ex> quotient;
+        std::vector<ex>& quotient = T[L + i];
         for (std::size_t q = 0; q <= Q; ++q) {
             ex acc = num[q];
             for (std::size_t l = 1; l <= q; ++l) acc -= den[l] * quotient[q - l];
             quotient.push_back(normal(acc / den[0]));
         }
-        T.push_back(quotient);
     }
-    if (!T[0][0].is_zero()) throw std::runtime_error("the leading velocity term does not vanish at the reversal point");
-    if (T[0][1].is_zero()) throw std::runtime_error("the leading velocity term has a double root at the reversal point");
+    return reversal_series(T, at);
+}
+
+std::vector<ex> reversal_series(const std::vector<std::vector<ex>>& velocity_taylor, const ex& at) {
+    auto zero_series = [](const std::vector<ex>& c) {
+        for (const ex& x : c)
+            if (!x.is_zero()) return false;
+        return true;
+    };
+    std::size_t L = 0;
+    while (L < velocity_taylor.size() && zero_series(velocity_taylor[L])) ++L;
+    if (L == velocity_taylor.size()) return {};
+    const std::size_t P = velocity_taylor.size() - 1 - L;
+    // T[i][q]: Taylor coefficient q of v_{L+i} about p = at (zero where not
+    // given: only q <= P - i contributes below).
+    auto T = [&](std::size_t i, std::size_t q) -> ex {
+        const std::vector<ex>& c = velocity_taylor[L + i];
+        return q < c.size() ? c[q] : ex(0);
+    };
+    if (!T(0, 0).is_zero()) throw std::runtime_error("the leading velocity term does not vanish at the reversal point");
+    if (T(0, 1).is_zero()) throw std::runtime_error("the leading velocity term has a double root at the reversal point");
     const symbol h("h");
     std::vector<ex> delta{at};
     for (std::size_t order = 1; order <= P; ++order) {
@@ -54,14 +71,14 @@ std::vector<ex> reversal_series(const std::vector<std::pair<ex, ex>>& velocity, 
         for (std::size_t i = 0; i <= order; ++i) {
             ex inner = 0;
             ex Dq = 1;
-            for (std::size_t q = 0; q <= order; ++q) {
+            for (std::size_t q = 0; q + i <= order; ++q) {
                 if (q > 0) Dq = expand(Dq * D);
-                inner += T[i][q] * Dq;
+                inner += T(i, q) * Dq;
             }
             G += pow(h, static_cast<int>(i)) * inner;
         }
         const ex known = expand(G).coeff(h, static_cast<int>(order));
-        delta.push_back(normal(-known / T[0][1]));
+        delta.push_back(normal(-known / T(0, 1)));
     }
     return delta;
 }

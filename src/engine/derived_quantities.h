@@ -65,5 +65,9 @@ Coefficients<Ring> revert_series(const Ring& ring, const Coefficients<Ring>& g) 
 // of the velocity; throws if v_L(at) != 0.
 std::vector<GiNaC::ex> reversal_series(const std::vector<std::pair<GiNaC::ex, GiNaC::ex>>& velocity,
                                        const GiNaC::symbol& p, const GiNaC::ex& at);
+// The same from the Taylor coefficients about p = at of each v_j:
+// velocity_taylor[j][q], needed for q <= K - j (shorter lists are padded
+// with zeros; the slope of the leading v_L is always needed).
+std::vector<GiNaC::ex> reversal_series(const std::vector<std::vector<GiNaC::ex>>& velocity_taylor, const GiNaC::ex& at);
 
 }  // namespace bristlebot

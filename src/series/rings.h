@@ -14,6 +14,7 @@
 
 #include "series/rational_function.h"
 #include "series/scaled_gaussian.h"
+#include "series/truncated_series.h"
 
 #include <cln/complex.h>
 #include <cln/float.h>
@@ -86,6 +87,39 @@ public:
 private:
     GiNaC::exmap values_;
     std::shared_ptr<IntegerBasis> basis_;
+};
+
+// Exact Taylor series in t of rational functions of one parameter p about
+// p = at, every other parameter rational: `values` maps p to at + t (and
+// the parameters eliminated through p accordingly). Elements are
+// TruncatedSeries; constants are expanded to max_precision terms, products
+// to the precision set for the order being solved (set_precision): the
+// ring of the reversal series at a rational point (derivation.cpp).
+class TaylorRing : public ExactElementOps<TruncatedSeries> {
+public:
+    TaylorRing(GiNaC::exmap values, GiNaC::symbol t, long max_precision)
+        : values_(std::move(values)), t_(std::move(t)), max_precision_(max_precision),
+          precision_(std::make_shared<SeriesPrecision>()) {
+        precision_->current = max_precision;
+    }
+
+    static Elem real_part_times2(const Elem& x) { return x.real_part_times2(); }
+    static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
+    Elem constant(const GiNaC::ex& e) const;
+    Elem rational(long p, long q) const;
+    // The value at t = 0 (the expansion point).
+    static GiNaC::ex to_ex(const Elem& x);
+    static Elem reduce(const Elem& x) { return x; }
+    static constexpr bool exact = true;
+    const GiNaC::exmap& values() const { return values_; }
+    // Products from now on are truncated to n terms.
+    void set_precision(long n) const { precision_->current = n; }
+
+private:
+    GiNaC::exmap values_;
+    GiNaC::symbol t_;
+    long max_precision_;
+    std::shared_ptr<SeriesPrecision> precision_;
 };
 
 // CLN floating point of a chosen number of decimal digits.
