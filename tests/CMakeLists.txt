@@ -20,6 +20,12 @@ target_link_libraries(bench_engine PRIVATE bristlebot_engine)
 add_custom_target(benchmark COMMAND bench_engine 6 32 DEPENDS bench_engine USES_TERMINAL
   COMMENT "Engine benchmark (see docs/benchmarks.md)")
 # Numeric rings against K (issue 6): time, peak memory, growth exponents.
+# The exact rings against the code before FLINT (issue 13): set BRISTLEBOT_BASELINE to that binary
+# to run both side by side (tests/bench/bench_rings.sh, docs/benchmarks.md).
+add_dependencies(benchmark bristlebot)
+add_custom_command(TARGET benchmark POST_BUILD
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_rings.sh $<TARGET_FILE:bristlebot> $ENV{BRISTLEBOT_BASELINE})
+
 add_executable(bench_radius EXCLUDE_FROM_ALL bench/bench_radius.cpp)
 target_link_libraries(bench_radius PRIVATE bristlebot_engine)
 add_dependencies(benchmark bench_radius)

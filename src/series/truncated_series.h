@@ -1,6 +1,9 @@
 // TruncatedSeries: an element of Q(i)[[t]] known modulo t^n,
-//   sum_{q < n} (re_q + i im_q) t^q,
-// with re and im FLINT fmpq_poly (one common denominator each). It is the
+//   (re(t) + i im(t)) / prod_i basis[i]^den[i]  mod t^n,
+// with re and im FLINT integer polynomials (fmpz_poly) over a product of
+// powers of registered integers, as ScaledGaussian: no gcd during the
+// derivation (an fmpq_poly normalizes its content after every operation,
+// which was a third of the run time). It is the
 // coefficient ring of the reversal series at a rational point: there the
 // model's parameters are rational except the reversal parameter p = at + t,
 // and omega_inv needs only the Taylor coefficients of each mean(w_j) about
@@ -9,21 +12,38 @@
 // A product is known to the smaller precision of its factors and of the
 // precision in force (SeriesPrecision::current), a sum to the smaller of
 // its terms; so the precision set for the order being solved bounds every
-// product of that order (FLINT's truncated products, fmpq_poly_mullow).
+// product of that order (FLINT's truncated products, fmpz_poly_mullow).
 #pragma once
 
 #include <flint/fmpq.h>
 #include <flint/fmpq_poly.h>
+#include <flint/fmpz_poly.h>
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace bristlebot {
 
-// The precision in force for new products, shared by every element of one
-// derivation; set by the caller between orders.
-struct SeriesPrecision {
+// What the elements of one derivation share: the precision in force for
+// new products (set by the caller between orders) and the integer basis of
+// the denominators with its powers.
+class SeriesPrecision {
+public:
+    SeriesPrecision() = default;
+    ~SeriesPrecision();
+    SeriesPrecision(const SeriesPrecision&) = delete;
+    SeriesPrecision& operator=(const SeriesPrecision&) = delete;
     long current = 1;
+    // Exponents with q = prod basis[i]^e[i] (q > 0); small primes are split
+    // off so that denominators share factors.
+    std::vector<unsigned> factorize(const fmpz_t q);
+    // basis[i]^e
+    const fmpz* power(std::size_t i, unsigned e);
+
+private:
+    std::size_t index_of(const fmpz_t f);
+    std::vector<std::vector<fmpz*>> powers_;  // powers_[i][e], each fmpz heap-allocated and fmpz_init'ed
 };
 
 class TruncatedSeries {
@@ -33,28 +53,30 @@ public:
     // The rational number r (real) known to precision n.
     TruncatedSeries(const fmpq_t r, long n, SeriesPrecision* precision);
     ~TruncatedSeries() { clear(); }
-    TruncatedSeries(const TruncatedSeries& o) : n_(o.n_), precision_(o.precision_) {
+    TruncatedSeries(const TruncatedSeries& o) : den_(o.den_), n_(o.n_), precision_(o.precision_) {
         init();
-        fmpq_poly_set(re_, o.re_);
-        fmpq_poly_set(im_, o.im_);
+        fmpz_poly_set(re_, o.re_);
+        fmpz_poly_set(im_, o.im_);
     }
-    TruncatedSeries(TruncatedSeries&& o) noexcept : n_(o.n_), precision_(o.precision_) {
+    TruncatedSeries(TruncatedSeries&& o) noexcept : den_(std::move(o.den_)), n_(o.n_), precision_(o.precision_) {
         init();
-        fmpq_poly_swap(re_, o.re_);
-        fmpq_poly_swap(im_, o.im_);
+        fmpz_poly_swap(re_, o.re_);
+        fmpz_poly_swap(im_, o.im_);
     }
     TruncatedSeries& operator=(const TruncatedSeries& o) {
         if (this != &o) {
-            fmpq_poly_set(re_, o.re_);
-            fmpq_poly_set(im_, o.im_);
+            fmpz_poly_set(re_, o.re_);
+            fmpz_poly_set(im_, o.im_);
+            den_ = o.den_;
             n_ = o.n_;
             precision_ = o.precision_;
         }
         return *this;
     }
     TruncatedSeries& operator=(TruncatedSeries&& o) noexcept {
-        fmpq_poly_swap(re_, o.re_);
-        fmpq_poly_swap(im_, o.im_);
+        fmpz_poly_swap(re_, o.re_);
+        fmpz_poly_swap(im_, o.im_);
+        den_.swap(o.den_);
         n_ = o.n_;
         precision_ = o.precision_;
         return *this;
@@ -66,11 +88,11 @@ public:
                                     const fmpq_poly_t den_im, long n, SeriesPrecision* precision);
 
     // Zero to its precision (the zero element is zero to every precision).
-    bool is_zero() const { return fmpq_poly_is_zero(re_) && fmpq_poly_is_zero(im_); }
+    bool is_zero() const { return fmpz_poly_is_zero(re_) && fmpz_poly_is_zero(im_); }
     long precision() const { return n_; }
-    // Coefficient q of the real part (q < precision()).
-    void real_coefficient(fmpq_t out, long q) const { fmpq_poly_get_coeff_fmpq(out, re_, q); }
-    void imaginary_coefficient(fmpq_t out, long q) const { fmpq_poly_get_coeff_fmpq(out, im_, q); }
+    // Coefficient q of the real / imaginary part (q < precision()).
+    void real_coefficient(fmpq_t out, long q) const { coefficient(out, re_, q); }
+    void imaginary_coefficient(fmpq_t out, long q) const { coefficient(out, im_, q); }
 
     TruncatedSeries conj() const;
     TruncatedSeries real_part_times2() const;
@@ -82,20 +104,24 @@ public:
 
 private:
     void init() {
-        fmpq_poly_init(re_);
-        fmpq_poly_init(im_);
+        fmpz_poly_init(re_);
+        fmpz_poly_init(im_);
     }
     void clear() {
-        fmpq_poly_clear(re_);
-        fmpq_poly_clear(im_);
+        fmpz_poly_clear(re_);
+        fmpz_poly_clear(im_);
     }
     void truncate() {
-        fmpq_poly_truncate(re_, n_);
-        fmpq_poly_truncate(im_, n_);
+        fmpz_poly_truncate(re_, n_);
+        fmpz_poly_truncate(im_, n_);
     }
+    void coefficient(fmpq_t out, const fmpz_poly_t part, long q) const;
+    // Numerator parts over the denominator `common` (>= den_).
+    void lifted(const std::vector<unsigned>& common, fmpz_poly_t re, fmpz_poly_t im) const;
     TruncatedSeries sum(const TruncatedSeries& b, bool subtract) const;
 
-    fmpq_poly_t re_, im_;
+    fmpz_poly_t re_, im_;
+    std::vector<unsigned> den_;
     long n_;  // known modulo t^n_; unlimited only for the exact zero
     SeriesPrecision* precision_ = nullptr;
 };
