@@ -62,4 +62,4 @@ for K in 16 32 64; do
     allow=$([ "$K" -le "$old_max_point_reversal" ] && echo 1 || echo 0)
     row "point K=$K with reversal" "$allow" --order "$K" --at "$point"
 done
-row "numeric K=200" 1 --order 200 --numeric
+row "numeric K=200" 1 --order 200 --numeric --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3
