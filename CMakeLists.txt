@@ -19,6 +19,13 @@ find_package(Boost REQUIRED)  # header-only Boost.Odeint
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# FLINT (libflint-dev): the multivariate polynomial arithmetic of the symbolic ring.
+find_library(FLINT_LIBRARY flint REQUIRED)
+find_path(FLINT_INCLUDE_DIR flint/fmpq_mpoly.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+add_library(bristlebot_flint INTERFACE)
+target_include_directories(bristlebot_flint SYSTEM INTERFACE ${FLINT_INCLUDE_DIR})
+target_link_libraries(bristlebot_flint INTERFACE ${FLINT_LIBRARY} ${GMP_LIBRARY})
 
 # Warnings of every project target (docs/architecture.md, "Build habits").
 add_library(bristlebot_warnings INTERFACE)

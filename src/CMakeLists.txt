@@ -42,7 +42,7 @@ add_subdirectory(cli)
 # nlohmann_json for the consumer (cmake/bristlebotConfig.cmake.in).
 include(CMakePackageConfigHelpers)
 set(BRISTLEBOT_STAGES model series solve engine check emit numerics verify physical resum)
-set(stage_targets bristlebot_base)
+set(stage_targets bristlebot_base bristlebot_flint)
 foreach(s IN LISTS BRISTLEBOT_STAGES)
   list(APPEND stage_targets bristlebot_${s})
 endforeach()

@@ -4,6 +4,8 @@
 
 #include "engine/derived_quantities.h"
 #include "engine/perturbation_engine.h"
+#include "series/polynomial.h"
+#include "solve/harmonic_operator.h"
 #include "series/rings.h"
 
 #include <chrono>
@@ -130,14 +132,21 @@ void run(const Ring& ring, Derivation& d) {
     }
 }
 
-// Velocity numerators/denominators with the model's relation substituted,
-// from a symbolic run in which the reversal parameter is free.
-std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
-                                                     const realsymbol& x) {
-    const Reversal& r = *m.reversal();
+// The reversal parameter p, the parameter x eliminated through it, and the
+// values of the others: the point of the reversal series.
+exmap reversal_values(const Derivation& d, const Model& m, const symbol& p, const realsymbol& x) {
     exmap values = d.point.substitutions();
     values.erase(p);
-    values[x] = r.elimination.subs(values);
+    values[x] = m.reversal()->elimination.subs(values);
+    return values;
+}
+
+// Velocity numerators/denominators with the model's relation substituted:
+// the symbolic run's own mean velocities (p and x free), or a symbolic run
+// in which p is free.
+std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
+                                                     const realsymbol& x) {
+    const exmap values = reversal_values(d, m, p, x);
     const bool reuse = d.ring == "symbolic" && !d.point.substitutions().count(p) && !d.point.substitutions().count(x);
     std::vector<std::pair<ex, ex>> out;
     if (reuse) {
@@ -158,6 +167,61 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
         out.emplace_back(mean.numerator(), expand(mean.denominator()));
     }
     return out;
+}
+
+// Taylor coefficients about p = at of every mean(w_j), at a point where all
+// other parameters are rational: one derivation in the ring of truncated
+// series in t = p - at. Order j needs its coefficients only through
+// t^(K - j) (see reversal_series), so products of order j are truncated
+// there: the high orders, where the products are many, are the cheap ones.
+// Throws NotRationalAtPoint when the point is not rational.
+std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const Model& m, const symbol& p,
+                                                      const realsymbol& x) {
+    const long K = d.order;
+    const exmap point = reversal_values(d, m, p, x);
+    ExpressionGraph graph(m);
+    // The series variable is u with p = at + W u. Coefficient q of
+    // 1/D_k(p), D_k = |det L(k)|^2, has the denominator D_k(at)^(q+1); the
+    // elements share one denominator, so without the scale every use of
+    // 1/D_k would carry D_k(at)^K. With W a multiple of every D_k(at), the
+    // coefficients of 1/D_k in u have the denominator D_k(at) only.
+    numeric W = 1;
+    {
+        const HarmonicOperator op(graph);
+        exmap at_point = point;
+        for (auto& [s, v] : at_point) v = v.subs(p == m.reversal()->at);
+        at_point[p] = m.reversal()->at;
+        for (long k = 0; k <= K + 1; ++k) {
+            const ex Dk = normal(op.inverse(static_cast<int>(k)).denominator.subs(at_point));
+            if (!is_a<numeric>(Dk) || !ex_to<numeric>(Dk).is_rational() || Dk.is_zero()) continue;
+            W = lcm(W, abs(ex_to<numeric>(Dk).numer()));
+        }
+    }
+    const symbol u("u");
+    exmap values = point;
+    for (auto& [s, v] : values) v = v.subs(p == m.reversal()->at + W * u);
+    values[p] = m.reversal()->at + W * u;
+    TaylorRing ring(values, u, K + 1);
+    PerturbationEngine<TaylorRing> engine(graph, ring);
+    for (long j = 0; j <= K; ++j) {
+        ring.set_precision(std::max<long>(K - j + 1, 2));
+        engine.solve_to(static_cast<std::size_t>(j));
+    }
+    const std::size_t v = static_cast<std::size_t>(m.function_index(*m.velocity()));
+    std::vector<std::vector<ex>> taylor(static_cast<std::size_t>(K) + 1);
+    fmpq_t c;
+    fmpq_init(c);
+    for (long j = 0; j <= K; ++j) {
+        const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
+        if (mean.is_zero()) continue;
+        numeric Wq = 1;  // coefficient q in t = W u is coefficient q in u over W^q
+        for (long q = 0; q < mean.precision() && q <= K - j + 1; ++q, Wq *= W) {
+            mean.real_coefficient(c, q);
+            taylor[static_cast<std::size_t>(j)].push_back(numeric(to_cl_RA(c)) / Wq);
+        }
+    }
+    fmpq_clear(c);
+    return taylor;
 }
 
 bool rational_point(const Model& m, const ParameterPoint& pt) {
@@ -191,8 +255,7 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
             d.ring = "exact";
             try {
                 run(ExactRing(values), d);
-            } catch (const std::runtime_error& e) {
-                if (std::string(e.what()).find("rational") == std::string::npos) throw;
+            } catch (const NotRationalAtPoint&) {
                 d = Derivation{model, point, options.order};
                 d.ring = "symbolic";
                 run(SymbolicRing(values), d);
@@ -216,7 +279,18 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
         const Reversal& r = *model->reversal();
         const realsymbol* p = model->parameter_symbol(r.parameter);
         const realsymbol* x = model->parameter_symbol(r.eliminated);
-        if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+        if (p && x) {
+            const bool symbolic_reuse = d.ring == "symbolic" && !values.count(*p) && !values.count(*x);
+            bool done = false;
+            if (!symbolic_reuse) {
+                try {
+                    d.omega_inv = reversal_series(velocity_taylor_at_point(d, *model, *p, *x), r.at);
+                    done = true;
+                } catch (const NotRationalAtPoint&) {
+                }
+            }
+            if (!done) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+        }
     }
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;
@@ -238,7 +312,7 @@ ex Derivation::sin_coefficient(const std::string& name, int j, int k) const { re
 double Derivation::value(const ex& e) const {
     const ScopedDigits precision(ScopedDigits::for_double);  // see scoped_digits.h
     const ex v = e.subs(point.numeric_substitutions()).evalf();
-    if (!is_a<numeric>(v)) throw std::runtime_error("expression is not numeric at this point");
+    if (!is_a<numeric>(v)) throw UsageError("expression is not numeric at this point");
     return ex_to<numeric>(v).real().to_double();
 }
 

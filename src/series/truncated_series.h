@@ -1,0 +1,129 @@
+// TruncatedSeries: an element of Q(i)[[t]] known modulo t^n,
+//   (re(t) + i im(t)) / prod_i basis[i]^den[i]  mod t^n,
+// with re and im FLINT integer polynomials (fmpz_poly) over a product of
+// powers of registered integers, as ScaledGaussian: no gcd during the
+// derivation (an fmpq_poly normalizes its content after every operation,
+// which was a third of the run time). It is the
+// coefficient ring of the reversal series at a rational point: there the
+// model's parameters are rational except the reversal parameter p = at + t,
+// and omega_inv needs only the Taylor coefficients of each mean(w_j) about
+// t = 0, to an order that decreases with j (see SeriesPrecision), instead
+// of the rational functions of p a symbolic derivation would build.
+// A product is known to the smaller precision of its factors and of the
+// precision in force (SeriesPrecision::current), a sum to the smaller of
+// its terms; so the precision set for the order being solved bounds every
+// product of that order (FLINT's truncated products, fmpz_poly_mullow).
+#pragma once
+
+#include <flint/fmpq.h>
+#include <flint/fmpq_poly.h>
+#include <flint/fmpz_poly.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace bristlebot {
+
+// What the elements of one derivation share: the precision in force for
+// new products (set by the caller between orders) and the integer basis of
+// the denominators with its powers.
+class SeriesPrecision {
+public:
+    SeriesPrecision() = default;
+    ~SeriesPrecision();
+    SeriesPrecision(const SeriesPrecision&) = delete;
+    SeriesPrecision& operator=(const SeriesPrecision&) = delete;
+    long current = 1;
+    // Exponents with q = prod basis[i]^e[i] (q > 0); small primes are split
+    // off so that denominators share factors.
+    std::vector<unsigned> factorize(const fmpz_t q);
+    // basis[i]^e
+    const fmpz* power(std::size_t i, unsigned e);
+
+private:
+    std::size_t index_of(const fmpz_t f);
+    std::vector<std::vector<fmpz*>> powers_;  // powers_[i][e], each fmpz heap-allocated and fmpz_init'ed
+};
+
+class TruncatedSeries {
+public:
+    static constexpr long unlimited = std::numeric_limits<long>::max();
+    TruncatedSeries() : n_(unlimited) { init(); }  // the exact zero (known to every order)
+    // The rational number r (real) known to precision n.
+    TruncatedSeries(const fmpq_t r, long n, SeriesPrecision* precision);
+    ~TruncatedSeries() { clear(); }
+    TruncatedSeries(const TruncatedSeries& o) : den_(o.den_), n_(o.n_), precision_(o.precision_) {
+        init();
+        fmpz_poly_set(re_, o.re_);
+        fmpz_poly_set(im_, o.im_);
+    }
+    TruncatedSeries(TruncatedSeries&& o) noexcept : den_(std::move(o.den_)), n_(o.n_), precision_(o.precision_) {
+        init();
+        fmpz_poly_swap(re_, o.re_);
+        fmpz_poly_swap(im_, o.im_);
+    }
+    TruncatedSeries& operator=(const TruncatedSeries& o) {
+        if (this != &o) {
+            fmpz_poly_set(re_, o.re_);
+            fmpz_poly_set(im_, o.im_);
+            den_ = o.den_;
+            n_ = o.n_;
+            precision_ = o.precision_;
+        }
+        return *this;
+    }
+    TruncatedSeries& operator=(TruncatedSeries&& o) noexcept {
+        fmpz_poly_swap(re_, o.re_);
+        fmpz_poly_swap(im_, o.im_);
+        den_.swap(o.den_);
+        n_ = o.n_;
+        precision_ = o.precision_;
+        return *this;
+    }
+
+    // From polynomials num, den in t with Gaussian rational coefficients
+    // (real and imaginary parts), num/den to precision n; den(0) != 0.
+    static TruncatedSeries quotient(const fmpq_poly_t num_re, const fmpq_poly_t num_im, const fmpq_poly_t den_re,
+                                    const fmpq_poly_t den_im, long n, SeriesPrecision* precision);
+
+    // Zero to its precision (the zero element is zero to every precision).
+    bool is_zero() const { return fmpz_poly_is_zero(re_) && fmpz_poly_is_zero(im_); }
+    long precision() const { return n_; }
+    // Coefficient q of the real / imaginary part (q < precision()).
+    void real_coefficient(fmpq_t out, long q) const { coefficient(out, re_, q); }
+    void imaginary_coefficient(fmpq_t out, long q) const { coefficient(out, im_, q); }
+
+    TruncatedSeries conj() const;
+    TruncatedSeries real_part_times2() const;
+    TruncatedSeries times_ik_power(long k, int m) const;
+
+    friend TruncatedSeries operator+(const TruncatedSeries& a, const TruncatedSeries& b);
+    friend TruncatedSeries operator-(const TruncatedSeries& a, const TruncatedSeries& b);
+    friend TruncatedSeries operator*(const TruncatedSeries& a, const TruncatedSeries& b);
+
+private:
+    void init() {
+        fmpz_poly_init(re_);
+        fmpz_poly_init(im_);
+    }
+    void clear() {
+        fmpz_poly_clear(re_);
+        fmpz_poly_clear(im_);
+    }
+    void truncate() {
+        fmpz_poly_truncate(re_, n_);
+        fmpz_poly_truncate(im_, n_);
+    }
+    void coefficient(fmpq_t out, const fmpz_poly_t part, long q) const;
+    // Numerator parts over the denominator `common` (>= den_).
+    void lifted(const std::vector<unsigned>& common, fmpz_poly_t re, fmpz_poly_t im) const;
+    TruncatedSeries sum(const TruncatedSeries& b, bool subtract) const;
+
+    fmpz_poly_t re_, im_;
+    std::vector<unsigned> den_;
+    long n_;  // known modulo t^n_; unlimited only for the exact zero
+    SeriesPrecision* precision_ = nullptr;
+};
+
+}  // namespace bristlebot
