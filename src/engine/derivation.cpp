@@ -187,7 +187,7 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
     // coefficients of 1/D_k in u have the denominator D_k(at) only.
     numeric W = 1;
     {
-        const HarmonicOperator op(graph);
+        const HarmonicOperator& op = graph.harmonic_operator();
         exmap at_point = point;
         for (auto& [s, v] : at_point) v = v.subs(p == m.reversal()->at);
         at_point[p] = m.reversal()->at;
