@@ -32,9 +32,12 @@ add_library(bristlebot_engine STATIC
   src/emit/canonical_print.cpp
   src/emit/json_writer.cpp
   src/emit/output_file.cpp
-  src/emit/paper_errata.cpp
   src/emit/latex_document.cpp
   src/emit/cpp_code.cpp
+  src/emit/formula_export.cpp
+  src/emit/sympy_export.cpp
+  src/emit/mathematica_export.cpp
+  src/emit/matlab_export.cpp
 )
 target_include_directories(bristlebot_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bristlebot_engine PUBLIC PkgConfig::GINAC Eigen3::Eigen nlohmann_json::nlohmann_json)
@@ -42,12 +45,17 @@ target_compile_definitions(bristlebot_engine PUBLIC
   BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations"
   BRISTLEBOT_INSTALLED_DERIVATIONS_DIR="${CMAKE_INSTALL_PREFIX}/share/bristlebot/derivations")
 
+# The applications (src/app/): a paper's errata and notation for the models
+# that declare them (`errata NAME`); the bristle-bot paper in src/app/bristlebot/.
+add_library(bristlebot_app STATIC src/app/application.cpp src/app/bristlebot/paper_errata.cpp src/app/bristlebot/paper_notation.cpp)
+target_link_libraries(bristlebot_app PUBLIC bristlebot_engine)
+
 # Radius of convergence and Pade resummation (bristlebot radius, tests/radius).
 add_library(bristlebot_resum STATIC src/resum/coefficient_sequence.cpp src/resum/pade.cpp src/resum/radius_estimators.cpp src/resum/radius_report.cpp)
 target_link_libraries(bristlebot_resum PUBLIC bristlebot_engine)
 
 add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_command.cpp src/cli/export_command.cpp src/cli/verify_command.cpp src/cli/sweep_command.cpp src/cli/radius_command.cpp)
-target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical bristlebot_resum CLI11::CLI11)
+target_link_libraries(bristlebot PRIVATE bristlebot_app bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical bristlebot_resum CLI11::CLI11)
 
 # Series vs integration (bristlebot verify); bristlebot_numerics is defined in tests/numerics.
 add_library(bristlebot_verify STATIC src/verify/convergence.cpp)

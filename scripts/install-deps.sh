@@ -9,3 +9,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config python3 \
   libginac-dev libcln-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev \
   texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils gnuplot-nox >/dev/null
+# The formula exports' round trip (ctest emit_formula_exports): sympy for
+# Debian's /usr/bin/python3, Octave (254 MB without recommends) to evaluate
+# the MATLAB files.
+$SUDO apt-get install -y -qq --no-install-recommends python3-sympy octave >/dev/null

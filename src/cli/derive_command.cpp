@@ -1,4 +1,5 @@
 // bristlebot derive: run the engine and print a summary or the JSON document.
+#include "app/application.h"
 #include "check/residual_check.h"
 #include "cli/command.h"
 #include "emit/json_writer.h"
@@ -37,6 +38,7 @@ std::string brief(const GiNaC::ex& e) {
 
 void print_summary(const Derivation& d, const ResidualReport* check, std::ostream& out) {
     const Model& m = *d.model;
+    const app::TextNotation names = app::annotations(m).text;  // the application's names, if the model declares one
     const std::string eta = m.small.get_name();
     out << "model      " << m.name << ": " << m.title << "\n";
     out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", "
@@ -57,7 +59,9 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
         out << "\n";
     };
     if (m.velocity) {
-        out << "mean velocity (mean of " << *m.velocity << "_j" << (m.forcing ? "; j = 2 is the paper's w*" : "") << "):\n";
+        out << "mean velocity (mean of " << *m.velocity << "_j";
+        for (const auto& [j, name] : names.mean_velocity_names) out << "; j = " << j << " is " << name;
+        out << "):\n";
         for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
             if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
     }
@@ -72,7 +76,7 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
             << eta << "^j:\n";
         for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
             if (!d.forcing_amplitude[j].is_zero()) show("r_" + std::to_string(j), d.forcing_amplitude[j]);
-        show("phi_omega", d.phi);
+        show(names.phase, d.phi);
     }
     if (check) {
         out << "self-check " << (check->ok ? "passed" : "FAILED") << ": series substituted into the full equations, residual "

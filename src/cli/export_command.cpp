@@ -1,8 +1,12 @@
-// bristlebot export: write the derivation as a LaTeX document or as C++ code.
+// bristlebot export: write the derivation as a LaTeX document, as C++ code, or
+// as formulas for sympy, Wolfram Language and MATLAB/Octave.
+#include "app/application.h"
 #include "cli/command.h"
 #include "emit/cpp_code.h"
 #include "emit/latex_document.h"
-#include "emit/paper_errata.h"
+#include "emit/mathematica_export.h"
+#include "emit/matlab_export.h"
+#include "emit/sympy_export.h"
 
 #include <filesystem>
 #include <iostream>
@@ -17,6 +21,7 @@ struct ExportOptions {
     std::string model = "bristlebot";
     std::string latex, cpp, format;
     std::string basename;
+    std::string sympy, mathematica, matlab;  // formulas for other systems
     bool force = false;
 };
 
@@ -29,33 +34,54 @@ Runner add_export_command(CLI::App& app) {
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
     app.add_option("--latex", o->latex, "Write a standalone LaTeX document to FILE ('-' for stdout)");
     app.add_option("--cpp", o->cpp, "Write C++ code (BASENAME.h, BASENAME.cpp) into directory DIR");
-    app.add_option("--basename", o->basename, "File stem of the C++ files (default bristlebot_order<K>)");
+    app.add_option("--basename", o->basename, "File stem of the C++ files (default <model>_order<K>)");
     app.add_option("--format", o->format, "Output format for --output-style use: latex or cpp (optional check)");
+    app.add_option("--sympy", o->sympy, "Write a Python module of exact sympy expressions to FILE.py ('-' for stdout)");
+    app.add_option("--mathematica", o->mathematica, "Write Wolfram Language definitions to FILE.wl ('-' for stdout)");
+    app.add_option("--matlab", o->matlab, "Write vectorized MATLAB/Octave functions (<model>_order<K>_*.m) into directory DIR");
     app.add_flag("--force", o->force, "Overwrite existing files");
     return [o]() {
         if (!o->format.empty() && o->format != "latex" && o->format != "cpp")
             throw UsageError("unknown export format '" + o->format + "' (expected latex or cpp)");
-        if (o->latex.empty() && o->cpp.empty()) throw UsageError("export needs --latex FILE or --cpp DIR");
+        if (o->latex.empty() && o->cpp.empty() && o->sympy.empty() && o->mathematica.empty() && o->matlab.empty())
+            throw UsageError("export needs --latex FILE or --cpp DIR (or --sympy FILE.py, --mathematica FILE.wl, --matlab DIR)");
         if (!o->format.empty() && ((o->format == "latex" && o->latex.empty()) || (o->format == "cpp" && o->cpp.empty())))
             throw UsageError("--format " + o->format + " needs --" + o->format);
         namespace fs = std::filesystem;
         const int order = parse_order(o->order);
-        const std::string stem = o->basename.empty() ? "bristlebot_order" + std::to_string(order) : o->basename;
-        fs::path header, source;
-        if (!o->cpp.empty()) {
-            const fs::path dir(o->cpp);
+        auto model = load_model(o->model);
+        // The model's applications (`errata NAME`), checked before any work.
+        const app::ModelAnnotations annotations = app::annotations(*model);
+        // The default stem is named after the model, like the namespace.
+        const std::string stem = o->basename.empty() ? cpp_default_basename(*model, order) : o->basename;
+        // An output directory (--cpp, --matlab), created if missing.
+        const auto output_directory = [](const std::string& option, const std::string& path) {
+            const fs::path dir(path);
             std::error_code ec;
             if (!fs::is_directory(dir, ec)) {
-                if (fs::exists(dir, ec)) throw UsageError("--cpp " + o->cpp + " is not a directory");
+                if (fs::exists(dir, ec)) throw UsageError(option + " " + path + " is not a directory");
                 if (!fs::create_directories(dir, ec) || ec)
-                    throw UsageError("cannot create directory " + o->cpp + ": " + ec.message());
+                    throw UsageError("cannot create directory " + path + ": " + ec.message());
             }
+            return dir;
+        };
+        fs::path header, source;
+        if (!o->cpp.empty()) {
+            const fs::path dir = output_directory("--cpp", o->cpp);
             header = dir / (stem + ".h");
             source = dir / (stem + ".cpp");
             for (const auto& p : {header, source}) check_output_path(p.string(), o->force);
         }
         if (!o->latex.empty()) check_output_path(o->latex, o->force);
-        auto model = load_model(o->model);
+        // --- formulas for other systems: output paths ---
+        std::vector<fs::path> matlab_files;
+        if (!o->matlab.empty()) {
+            const fs::path dir = output_directory("--matlab", o->matlab);
+            for (const auto& name : matlab_file_names(*model, order)) matlab_files.push_back(dir / name);
+            for (const auto& p : matlab_files) check_output_path(p.string(), o->force);
+        }
+        if (!o->sympy.empty()) check_output_path(o->sympy, o->force);
+        if (!o->mathematica.empty()) check_output_path(o->mathematica, o->force);
         DerivationOptions opts;
         opts.order = order;
         const ParameterPoint point = ParameterPoint::parse(o->at, *model);
@@ -67,8 +93,22 @@ Runner add_export_command(CLI::App& app) {
             std::cerr << "wrote " << header.string() << " and " << source.string() << "\n";
         }
         if (!o->latex.empty()) {
-            write_output(o->latex, latex_document(d, paper_errata(*d.model)), o->force);
+            write_output(o->latex, latex_document(d, annotations.latex), o->force);
             if (o->latex != "-") std::cerr << "wrote " << o->latex << "\n";
+        }
+        // --- formulas for other systems ---
+        if (!o->sympy.empty()) {
+            write_output(o->sympy, sympy_export(d), o->force);
+            if (o->sympy != "-") std::cerr << "wrote " << o->sympy << "\n";
+        }
+        if (!o->mathematica.empty()) {
+            write_output(o->mathematica, mathematica_export(d), o->force);
+            if (o->mathematica != "-") std::cerr << "wrote " << o->mathematica << "\n";
+        }
+        if (!o->matlab.empty()) {
+            const auto files = matlab_export(d);
+            for (std::size_t i = 0; i < files.size(); ++i) write_output(matlab_files[i].string(), files[i].second, o->force);
+            std::cerr << "wrote " << files.size() << " MATLAB files into " << o->matlab << "\n";
         }
         return 0;
     };

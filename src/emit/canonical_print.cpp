@@ -45,6 +45,12 @@ int sum_sign(const ex& a) {
     return is_a<numeric>(v) && ex_to<numeric>(v).is_negative() ? -1 : 1;
 }
 
+}  // namespace
+
+int canonical_sum_sign(const ex& a) { return sum_sign(a); }
+
+namespace {
+
 std::string power_string(const ex& base, const ex& expo) {
     if (expo.is_equal(numeric(1, 2))) return "sqrt(" + print(base) + ")";
     std::string b = print(base);

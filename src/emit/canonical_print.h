@@ -19,5 +19,9 @@ std::string canonical_latex(const GiNaC::ex& e);
 // The operands of e (terms of a sum, factors of a product) sorted by their
 // canonical text: a traversal order that does not depend on hash values.
 GiNaC::exvector canonical_operands(const GiNaC::ex& e);
+// The sign convention for a sum inside a product (GiNaC may store a sum a
+// as a or as -(-a)): +1 or -1, its sign at a fixed generic point. Printers
+// negate a sum of sign -1 and move the sign into the coefficient.
+int canonical_sum_sign(const GiNaC::ex& sum);
 
 }  // namespace bristlebot

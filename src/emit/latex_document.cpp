@@ -340,8 +340,9 @@ std::string trig(int k, bool cosine) {
 
 }  // namespace
 
-std::string latex_document(const Derivation& d, const std::vector<Erratum>& errata) {
+std::string latex_document(const Derivation& d, const LatexAnnotations& annotations) {
     const Model& m = *d.model;
+    const LatexNotation& notation = annotations.notation;
     Printer P(d);
     std::ostringstream body;
     auto align_block = [&](const std::vector<std::string>& lines) {
@@ -383,8 +384,7 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                          << "$ are fixed by requiring the harmonics $k\\ge " << t.min_harmonic << "$ of $" << tex_name(t.output)
                          << "$ to vanish (tuning).\n";
         }
-    if (m.parameter_symbol("c"))
-        body << "The deformation is ordered as $\\varepsilon = c\\," << eta << "^{2}$. ";
+    body << notation.model_remark;
     body << "All series are expanded as $x(\\tau) = \\sum_{j=0}^{" << d.order << "} " << eta
          << "^{j} x_{j}(\\tau)$, and at order $j$ the coefficient of $\\cos k\\tau$ ($\\sin k\\tau$) of $x_j$ is "
             "written $x_{j}^{c}$ ($x_{j}^{s}$) when $k = j$, $x_{j,k}^{c}$ ($x_{j,k}^{s}$) otherwise, and $x_{j,0}$ "
@@ -418,7 +418,8 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
                     if (h.k == 0) {
                         if (h.cos.is_zero()) continue;
                         std::string lhs = coefficient_name(name, j, 0, true);
-                        if (m.velocity && name == *m.velocity && j == 2) lhs = "w^{*} = " + lhs;
+                        if (m.velocity && name == *m.velocity && notation.mean_velocity_names.count(j))
+                            lhs = notation.mean_velocity_names.at(j) + " = " + lhs;
                         expansion += (expansion.empty() ? "" : " + ") + coefficient_name(name, j, 0, true);
                         lines.push_back(P.equation(lhs, h.cos));
                         continue;
@@ -441,7 +442,8 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
             if (m.velocity && j < static_cast<int>(d.mean_velocity.size()) && !d.mean_velocity[j].is_zero()) {
                 out << "Mean velocity term: $\\langle " << tex_name(*m.velocity) << "_{" << j << "}\\rangle = "
                     << coefficient_name(*m.velocity, j, 0, true) << "$"
-                    << (j == 2 ? " (the paper's $w^{*}$)" : "") << ".\n\n";
+                    << (notation.mean_velocity_remarks.count(j) ? " (" + notation.mean_velocity_remarks.at(j) + ")" : "")
+                    << ".\n\n";
             }
         }
     }
@@ -450,29 +452,33 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
         std::ostringstream& out = derived;
         if (!d.tuning_response.empty()) {
             out << "\\section{Tuning matrices}\n";
-            out << "For a tuned harmonic $k$, $\\Theta_k$ is the $2\\times 2$ response of the first unknown's "
-                   "$(\\cos k\\tau, \\sin k\\tau)$ coefficients to the tuned ansatz coefficients (the paper's $\\Theta_2$).\n";
+            out << "For a tuned harmonic $k$, $" << notation.tuning_matrix
+                << "_k$ is the $2\\times 2$ response of the first unknown's "
+                   "$(\\cos k\\tau, \\sin k\\tau)$ coefficients to the tuned ansatz coefficients"
+                << notation.tuning_remark << ".\n";
             for (const auto& [k, M] : d.tuning_response) {
                 std::vector<std::string> lines;
                 for (unsigned r = 0; r < M.rows(); ++r)
                     for (unsigned c = 0; c < M.cols(); ++c)
-                        lines.push_back(P.equation("(\\Theta_{" + std::to_string(k) + "})_{" + std::to_string(r + 1) +
+                        lines.push_back(P.equation("(" + notation.tuning_matrix + "_{" + std::to_string(k) + "})_{" + std::to_string(r + 1) +
                                                        std::to_string(c + 1) + "}",
                                                    M(r, c)));
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
         }
         if (m.forcing && !d.rho.is_zero()) {
+            const std::string sub = "_{" + notation.forcing_subscript + "}";
+            const std::string rho = "\\rho" + sub, phi = "\\phi" + sub;
             out << "\\section{Driving force}\n";
-            out << "At first order $" << tex_name(*m.forcing) << "_{1} = " << P.tex(P.renamed(m.forcing_scale))
-                << "\\rho_{\\omega}\\sin(\\tau - \\phi_{\\omega})$ with\n\\begin{align*}\n";
-            out << P.equation("\\rho_{\\omega}", d.rho);
+            out << "At first order $" << tex_name(*m.forcing) << "_{1} = " << P.tex(P.renamed(m.forcing_scale)) << rho
+                << "\\sin(\\tau - " << phi << ")$ with\n\\begin{align*}\n";
+            out << P.equation(rho, d.rho);
             if (is_a<function>(d.phi) && d.phi.nops() == 2) {
-                out << "\\\\\n\\phi_{\\omega} &= \\operatorname{atan2}(\\phi^{s}_{\\omega}, \\phi^{c}_{\\omega})\\\\\n";
-                out << P.equation("\\phi^{s}_{\\omega}", d.phi.op(0)) << "\\\\\n";
-                out << P.equation("\\phi^{c}_{\\omega}", d.phi.op(1)) << "\n";
+                out << "\\\\\n" << phi << " &= \\operatorname{atan2}(\\phi^{s}" << sub << ", \\phi^{c}" << sub << ")\\\\\n";
+                out << P.equation("\\phi^{s}" + sub, d.phi.op(0)) << "\\\\\n";
+                out << P.equation("\\phi^{c}" + sub, d.phi.op(1)) << "\n";
             } else {
-                out << "\\\\\n" << P.equation("\\phi_{\\omega}", d.phi) << "\n";
+                out << "\\\\\n" << P.equation(phi, d.phi) << "\n";
             }
             out << "\\end{align*}\n";
             out << "The first-harmonic amplitude of $" << tex_name(*m.forcing) << "$ is $" << P.tex(P.renamed(m.forcing_scale))
@@ -502,12 +508,13 @@ std::string latex_document(const Derivation& d, const std::vector<Erratum>& erra
             for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
             out << "\\end{align*}\n";
         }
-        out << "\\section{Errata}\n";
-        if (errata.empty()) {
+        if (annotations.errata_section && annotations.errata.empty()) {
+            out << "\\section{Errata}\n";
             out << "No discrepancies with the printed formulas were recorded.\n";
-        } else {
+        } else if (annotations.errata_section) {
+            out << "\\section{Errata}\n";
             out << "\\begin{enumerate}\n";
-            for (const Erratum& e : errata) {
+            for (const Erratum& e : annotations.errata) {
                 out << "\\item \\textbf{" << escape_text(e.what) << ".} Printed:\n\\[ " << e.printed_latex << " \\]\nEngine:\n\\[ "
                     << e.engine_latex << " \\]\n";
                 if (!e.note.empty()) out << escape_text(e.note) << "\n";

@@ -64,6 +64,7 @@ public:
             R"(tune\s+(\w+)\s+harmonics\s*>=\s*(\d+)\s+so\s+that\s+(\w+)\s+harmonics\s*>=\s*(\d+)\s+vanish)");
         static const std::regex velocity_re(R"(velocity\s+(\w+))");
         static const std::regex forcing_re(R"(forcing\s+(\w+)\s+scale\s+(.+))");
+        static const std::regex errata_re(R"(errata\s+(\w+))");
         static const std::regex reversal_re(R"(reversal\s+(\w+)\s+at\s+(\S+)\s+with\s+(\w+)\s*=\s*(.+))");
 
         if (std::regex_match(s, g, model_re)) {
@@ -111,6 +112,8 @@ public:
                 throw std::runtime_error("forcing: unknown output " + g[1].str());
             m_.forcing = g[1];
             m_.forcing_scale = parse(g[2]);
+        } else if (std::regex_match(s, g, errata_re)) {
+            m_.errata_.push_back(g[1]);
         } else if (std::regex_match(s, g, reversal_re)) {
             m_.reversal = Reversal{g[1], parse(g[2]), g[3], parse(g[4]), g[4]};
         } else {

@@ -94,7 +94,13 @@ public:
     // through tan. Throws if an angle survives other than through tan.
     GiNaC::ex angles_to_tangent(const GiNaC::ex& e) const;
 
+    // Names from the statements `errata NAME`, in file order: the
+    // applications (src/app/) whose errata and notation the outputs of
+    // this model carry. The model layer does not interpret them.
+    const std::vector<std::string>& errata() const { return errata_; }
+
 private:
+    std::vector<std::string> errata_;
     std::map<std::string, GiNaC::ex> table_;
     std::map<std::pair<std::string, int>, GiNaC::realsymbol> derivatives_;
     GiNaC::ex parse(const std::string& text);

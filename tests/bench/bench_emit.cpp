@@ -58,8 +58,8 @@ double seconds(int repeats, const std::function<void()>& body) {
 }  // namespace
 
 int main() {
-    namespace g4 = bristlebot::generated::order4;
-    namespace g6 = bristlebot::generated::order6;
+    namespace g4 = bristlebot::generated::bristlebot_order4;
+    namespace g6 = bristlebot::generated::bristlebot_order6;
     g4::Parameters p{};
     g4::set_parameter(p, "xi", 2.0);
     g4::set_parameter(p, "lambda", 0.5);

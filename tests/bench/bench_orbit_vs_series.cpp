@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace gen = bristlebot::generated::order4;
+namespace gen = bristlebot::generated::bristlebot_order4;
 using Clock = std::chrono::steady_clock;
 
 namespace {

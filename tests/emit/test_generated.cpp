@@ -108,12 +108,12 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
 
 int main() {
     namespace g = bristlebot::generated;
-    check<g::order2::Parameters>(2, "", g::order2::entries, g::order2::entry_count, g::order2::set_parameter,
-                                 g::order2::coefficients, g::order2::theta, g::order2::theta_dot);
-    check<g::order4::Parameters>(4, "", g::order4::entries, g::order4::entry_count, g::order4::set_parameter,
-                                 g::order4::coefficients, g::order4::theta, g::order4::theta_dot);
-    check<g::order6::Parameters>(6, BRISTLEBOT_ORDER6_AT, g::order6::entries, g::order6::entry_count, g::order6::set_parameter,
-                                 g::order6::coefficients, g::order6::theta, g::order6::theta_dot);
+    check<g::bristlebot_order2::Parameters>(2, "", g::bristlebot_order2::entries, g::bristlebot_order2::entry_count, g::bristlebot_order2::set_parameter,
+                                 g::bristlebot_order2::coefficients, g::bristlebot_order2::theta, g::bristlebot_order2::theta_dot);
+    check<g::bristlebot_order4::Parameters>(4, "", g::bristlebot_order4::entries, g::bristlebot_order4::entry_count, g::bristlebot_order4::set_parameter,
+                                 g::bristlebot_order4::coefficients, g::bristlebot_order4::theta, g::bristlebot_order4::theta_dot);
+    check<g::bristlebot_order6::Parameters>(6, BRISTLEBOT_ORDER6_AT, g::bristlebot_order6::entries, g::bristlebot_order6::entry_count, g::bristlebot_order6::set_parameter,
+                                 g::bristlebot_order6::coefficients, g::bristlebot_order6::theta, g::bristlebot_order6::theta_dot);
     std::printf("worst relative error %.3g; %d failures\n", worst, failures);
     return failures ? 1 : 0;
 }

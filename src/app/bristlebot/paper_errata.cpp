@@ -1,9 +1,8 @@
-#include "emit/paper_errata.h"
+#include "app/bristlebot/paper_errata.h"
 
-namespace bristlebot {
+namespace bristlebot::app {
 
-std::vector<Erratum> paper_errata(const Model& model) {
-    if (model.name != "bristlebot") return {};
+std::vector<Erratum> paper_errata() {
     return {
         {"E1: phase of $f_1$ (section Tuning the parameters)",
          R"(\phi_\omega=\arctan\Bigl(\frac{\chi^2/(\sigma^2\omega^2)-\theta_1^s}{\theta_1^c}\Bigr))",
@@ -20,4 +19,4 @@ std::vector<Erratum> paper_errata(const Model& model) {
     };
 }
 
-}  // namespace bristlebot
+}  // namespace bristlebot::app
