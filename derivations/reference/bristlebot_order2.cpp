@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace bristlebot::generated::order2 {
+namespace bristlebot::generated::bristlebot_order2 {
 
 namespace {
 // Polynomials are evaluated in Horner form on pairs vb = (v, a): v is the
@@ -1356,4 +1356,4 @@ const Entry entries[] = {
 };
 const std::size_t entry_count = sizeof entries / sizeof entries[0];
 
-}  // namespace bristlebot::generated::order2
+}  // namespace bristlebot::generated::bristlebot_order2

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace bristlebot::generated::order4 {
+namespace bristlebot::generated::bristlebot_order4 {
 
 namespace {
 // Polynomials are evaluated in Horner form on pairs vb = (v, a): v is the
@@ -18235,4 +18235,4 @@ const Entry entries[] = {
 };
 const std::size_t entry_count = sizeof entries / sizeof entries[0];
 
-}  // namespace bristlebot::generated::order4
+}  // namespace bristlebot::generated::bristlebot_order4
