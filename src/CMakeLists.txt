@@ -34,6 +34,7 @@ add_subdirectory(numerics)
 add_subdirectory(verify)
 add_subdirectory(physical)
 add_subdirectory(resum)
+add_subdirectory(app)
 add_subdirectory(cli)
 
 # --- installation: libraries, public headers, CMake package, pkg-config ------
@@ -41,7 +42,7 @@ add_subdirectory(cli)
 # stage; the package finds GiNaC/CLN (pkg-config), Eigen, Boost and
 # nlohmann_json for the consumer (cmake/bristlebotConfig.cmake.in).
 include(CMakePackageConfigHelpers)
-set(BRISTLEBOT_STAGES model series solve engine check emit numerics verify physical resum)
+set(BRISTLEBOT_STAGES model series solve engine check emit numerics verify physical resum app)
 set(stage_targets bristlebot_base bristlebot_flint)
 foreach(s IN LISTS BRISTLEBOT_STAGES)
   list(APPEND stage_targets bristlebot_${s})
@@ -60,7 +61,7 @@ install(FILES ${PROJECT_BINARY_DIR}/bristlebotConfig.cmake ${PROJECT_BINARY_DIR}
         DESTINATION ${config_dir})
 # pkg-config: one package, every stage library in link order (highest first).
 set(pc_libs "")
-foreach(s physical resum verify numerics emit check engine solve series model)
+foreach(s app physical resum verify numerics emit check engine solve series model)
   string(APPEND pc_libs " -lbristlebot_${s}")
 endforeach()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/bristlebot.pc.in ${PROJECT_BINARY_DIR}/bristlebot.pc @ONLY)

@@ -319,6 +319,10 @@ private:
             r.elimination_text = c.rest();
             m_.reversal_ = r;
             reversal_line_ = s.line;
+        } else if (k == "errata") {
+            // Not interpreted here: the applications (src/app/) check the name.
+            m_.errata_.push_back(c.name("an application name"));
+            c.end();
         } else if (k == "example") {
             if (example_line_) fail(s.line, "example: a second 'example' statement");
             std::string point;
@@ -330,7 +334,7 @@ private:
         } else {
             fail(s.line, "unknown statement " + quote(k) +
                              " (statements: model, small, parameter, angle, let, unknown, ansatz, equation, output, "
-                             "tune, velocity, forcing, reversal, example)");
+                             "tune, velocity, forcing, reversal, errata, example)");
         }
     }
 

@@ -98,6 +98,10 @@ public:
     // The `example` statement's parameter point, as NAME=VALUE,... text
     // (empty if the model declares none): used when --at is omitted.
     const std::string& example_point() const { return example_point_; }
+    // Names from the statements `errata NAME`, in file order: the
+    // applications (src/app/) whose errata and notation the outputs of
+    // this model carry. The model layer does not interpret them.
+    const std::vector<std::string>& errata() const { return errata_; }
     // The highest harmonic written in the model (k of sin/cos(k*tau)), 0 if none.
     int max_written_harmonic() const { return max_harmonic_; }
 
@@ -141,6 +145,7 @@ private:
     GiNaC::ex forcing_scale_ = 1;
     std::optional<Reversal> reversal_;
     std::string example_point_;
+    std::vector<std::string> errata_;
     int max_harmonic_ = 0;
     std::map<std::string, GiNaC::ex> table_;
     // derivatives_[function name][m]
