@@ -50,7 +50,7 @@ add_executable(bristlebot src/cli/main.cpp src/cli/common.cpp src/cli/derive_com
 target_link_libraries(bristlebot PRIVATE bristlebot_engine bristlebot_verify bristlebot_numerics bristlebot_physical bristlebot_resum CLI11::CLI11)
 
 # Series vs integration (bristlebot verify); bristlebot_numerics is defined in tests/numerics.
-add_library(bristlebot_verify STATIC src/verify/convergence.cpp)
+add_library(bristlebot_verify STATIC src/verify/convergence.cpp src/verify/model_system.cpp src/verify/model_convergence.cpp)
 target_link_libraries(bristlebot_verify PUBLIC bristlebot_engine bristlebot_numerics)
 
 # Physical robots (SI units), frequency sweeps, gnuplot figures (`bristlebot sweep`).
@@ -67,7 +67,9 @@ add_library(bristlebot_physical STATIC
 target_link_libraries(bristlebot_physical PUBLIC bristlebot_engine bristlebot_numerics Threads::Threads)
 
 install(TARGETS bristlebot RUNTIME DESTINATION bin)
-install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model derivations/modulated_pole.model DESTINATION share/bristlebot/derivations)
+install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model derivations/modulated_pole.model
+              derivations/duffing.model derivations/shaken_floor.model derivations/bristlebot_transverse.model
+              derivations/twoleg.model derivations/pendulum.model DESTINATION share/bristlebot/derivations)
 install(DIRECTORY derivations/robots DESTINATION share/bristlebot/derivations)
 
 enable_testing()

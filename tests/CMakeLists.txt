@@ -29,6 +29,7 @@ add_subdirectory(emit)
 add_subdirectory(verify)
 add_subdirectory(radius)
 add_subdirectory(physical)
+add_subdirectory(gallery)
 
 add_executable(check_forced check/check_forced.cpp)
 target_link_libraries(check_forced PRIVATE bristlebot_engine)

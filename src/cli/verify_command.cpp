@@ -3,6 +3,7 @@
 #include "cli/command.h"
 #include "physical/gnuplot.h"
 #include "verify/convergence.h"
+#include "verify/model_convergence.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -103,7 +104,10 @@ Runner add_verify_command(CLI::App& app) {
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency check");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     app.footer(
-        "Checks, against periodic orbits of the integrated equations (RKF78, tol 1e-14):\n"
+        "Any model: its own equations, solved for the highest derivatives and integrated to the periodic\n"
+        "orbit (given functions truncated at eta^K); every unknown's max error and per-harmonic error and the\n"
+        "velocity mean against the series: O(eta^(K+1)). The bristle-bot model also gets, against the\n"
+        "hand-written systems (RKF78, tol 1e-14):\n"
         "  n-given system (n = tuned ansatz through eta^K): max|theta - theta_K|, max|w - w_K| = O(eta^(K+1));\n"
         "  forced system (f = omega^2 r0 sin tau, r0 = sum r_j eta^j): mean(w) error O(eta^(K+1)), O(eta^(K+2)) for even K;\n"
         "  reversal (xi = lambda omega^2): root of mean(w) in omega vs 1 + eta^2 delta_2 (+ ...): O(eta^4).\n"
@@ -112,19 +116,44 @@ Runner add_verify_command(CLI::App& app) {
         "is outside the unit circle, 2 bad input or numerical failure (e.g. n(tau) <= 0 for large eta).");
     return [o]() {
         auto model = load_model(o->model);
-        verify::ConvergenceOptions opts;
-        opts.order = parse_order(o->order);
-        opts.etas = parse_etas(o->eta);
-        opts.reversal = !o->no_reversal;
-        const ParameterPoint point = ParameterPoint::parse(o->at.empty() ? kDefaultPoint : o->at, *model);
+        const int order = parse_order(o->order);
+        const std::vector<double> etas = parse_etas(o->eta);
+        // The paper's bristle-bot also gets its hand-written systems (an
+        // independent check of the model file, the forced system, the reversal).
+        const bool paper = model->name == "bristlebot";
+        if (o->at.empty() && !paper && !model->parameters.empty())
+            throw UsageError("verify needs --at NAME=VALUE,... giving every parameter of model '" + model->name + "'");
+        if (!o->plot.empty() && !paper) throw UsageError("--plot is available for the bristle-bot model only");
+        const ParameterPoint point = ParameterPoint::parse(o->at.empty() && paper ? kDefaultPoint : o->at, *model);
         if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
         if (!o->json.empty()) check_output_path(o->json, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
-        const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
-        if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);
-        if (!o->json.empty()) write_output(o->json, verify::to_json(report).dump(1) + "\n", o->force);
-        (o->json == "-" ? std::cerr : std::cout) << verify::format_tables(report);
-        return report.ok() ? 0 : 1;
+        std::ostream& tables = o->json == "-" ? std::cerr : std::cout;
+        nlohmann::ordered_json json;
+        bool ok = true;
+        if (paper) {
+            verify::ConvergenceOptions opts;
+            opts.order = order;
+            opts.etas = etas;
+            opts.reversal = !o->no_reversal;
+            const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
+            if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);
+            json = verify::to_json(report);
+            tables << verify::format_tables(report) << "\n";
+            ok = report.ok();
+        }
+        verify::ModelConvergenceOptions mopts;
+        mopts.order = order;
+        mopts.etas = etas;
+        const verify::ModelConvergenceReport mreport = verify::run_model_convergence(model, point, mopts);
+        if (paper)
+            json["model_file"] = verify::to_json(mreport);
+        else
+            json = verify::to_json(mreport);
+        ok = ok && mreport.ok();
+        if (!o->json.empty()) write_output(o->json, json.dump(1) + "\n", o->force);
+        tables << verify::format_tables(mreport);
+        return ok ? 0 : 1;
     };
 }
 

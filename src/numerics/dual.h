@@ -60,6 +60,9 @@ struct Dual {
   friend Dual cos(const Dual& a) { return chain(a, std::cos(a.v), -std::sin(a.v)); }
   friend Dual sqrt(const Dual& a) { const double s = std::sqrt(a.v); return chain(a, s, 0.5 / s); }
   friend Dual exp(const Dual& a) { const double e = std::exp(a.v); return chain(a, e, e); }
+  friend Dual log(const Dual& a) { return chain(a, std::log(a.v), 1.0 / a.v); }
+  // a^p for a real exponent p (a > 0).
+  friend Dual pow(const Dual& a, double p) { const double r = std::pow(a.v, p); return chain(a, r, p * r / a.v); }
 };
 
 // Value part, so that code generic in the scalar can test signs / finiteness.

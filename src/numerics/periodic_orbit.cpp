@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "numerics/compiled_system.h"
 #include "numerics/variational.h"
 
 namespace bristlebot {
@@ -210,5 +211,16 @@ template PeriodicOrbit<3> find_periodic_orbit(const ForcedSystem&, const ForcedS
                                               const ShootingOptions&);
 template PeriodicOrbit<3> find_periodic_orbit(const DimensionalSystem&, const DimensionalSystem::State&,
                                               const ShootingOptions&);
+// Compiled model systems (compiled_system.h), dimensions 1 .. kMaxCompiledDim.
+#define BRISTLEBOT_COMPILED_ORBIT(N) \
+  template PeriodicOrbit<N> find_periodic_orbit(const CompiledSystem<N>&, const CompiledSystem<N>::State&, \
+                                                const ShootingOptions&);
+BRISTLEBOT_COMPILED_ORBIT(1)
+BRISTLEBOT_COMPILED_ORBIT(2)
+BRISTLEBOT_COMPILED_ORBIT(3)
+BRISTLEBOT_COMPILED_ORBIT(4)
+BRISTLEBOT_COMPILED_ORBIT(5)
+BRISTLEBOT_COMPILED_ORBIT(6)
+#undef BRISTLEBOT_COMPILED_ORBIT
 
 }  // namespace bristlebot

@@ -1,0 +1,320 @@
+#include "verify/model_convergence.h"
+
+#include "emit/json_writer.h"
+#include "numerics/compiled_system.h"
+#include "verify/model_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace bristlebot::verify {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double v, int prec = 4) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    return buf;
+}
+
+template <class F>
+auto in_context(const std::string& where, F f) -> decltype(f()) {
+    try {
+        return f();
+    } catch (const NumericFailure& e) {
+        throw NumericFailure(where + ": " + e.what());
+    }
+}
+
+// The highest harmonic of a series up to order K (at least 1).
+int highest_harmonic(const Derivation& d, const std::string& name, int order) {
+    int k = 1;
+    const auto& s = d.series.at(name);
+    for (int j = 0; j <= order && j < int(s.size()); ++j)
+        for (const Harmonic& h : s[std::size_t(j)]) k = std::max(k, h.k);
+    return k;
+}
+
+// Fourier coefficients a_k, b_k of uniform samples over one period.
+std::pair<double, double> fourier(const std::vector<double>& x, const std::vector<double>& t, int k) {
+    double a = 0, b = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        a += x[i] * std::cos(double(k) * t[i]);
+        b += x[i] * std::sin(double(k) * t[i]);
+    }
+    const double scale = (k == 0 ? 1.0 : 2.0) / double(x.size());
+    return {a * scale, b * scale};
+}
+
+ShootingOptions loosened(ShootingOptions s, double factor) {
+    s.integration.abs_tol *= factor;
+    s.integration.rel_tol *= factor;
+    s.residual_tol *= factor;
+    s.samples = std::max<std::size_t>(s.samples / 4, 8);
+    return s;
+}
+
+}  // namespace
+
+ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,
+                                             const ModelConvergenceOptions& opt) {
+    if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
+    if (opt.order < 0) throw UsageError("--order must be non-negative");
+    if (opt.etas.size() < 2) throw UsageError("verify needs at least two values of eta (--eta)");
+    for (double e : opt.etas)
+        if (!(e > 0) || !std::isfinite(e)) throw UsageError("every eta must be a positive number (got " + fmt(e) + ")");
+    for (std::size_t i = 0; i + 1 < opt.etas.size(); ++i)
+        if (!(opt.etas[i] > opt.etas[i + 1])) throw UsageError("--eta values must be strictly decreasing");
+
+    const Model& m = *model;
+    const int K = opt.order;
+    const ModelSystem system(model);
+    DerivationOptions dopt;
+    dopt.order = K;
+    dopt.reversal = false;
+    const Derivation d = derive(model, point, dopt);
+
+    ModelConvergenceReport rep;
+    rep.model = m.name;
+    rep.small = m.small.get_name();
+    rep.order = K;
+    rep.predicted = K + 1;
+    rep.slack = opt.slack;
+    rep.etas = opt.etas;
+    rep.tolerance = opt.shooting.integration.abs_tol;
+    rep.program_size = system.program_size();
+    for (const auto& s : system.state()) rep.state.push_back(s.function + std::string(std::size_t(s.derivative), '\''));
+    rep.solved_for = system.solved_for();
+    {
+        std::ostringstream os;
+        bool first = true;
+        for (const auto& e : point.entries()) {
+            os << (first ? "" : ", ") << e.name << "=" << exact_string(e.value);
+            first = false;
+        }
+        rep.point = first ? std::string("(no parameters)") : os.str();
+    }
+
+    struct Tracked {
+        std::string unknown;
+        int harmonic;  // -1: max over the orbit
+    };
+    std::vector<Tracked> tracked;
+    for (const std::string& u : system.unknowns()) {
+        tracked.push_back({u, -1});
+        rep.errors.push_back({u + " max", {}, {}, {}});
+        for (int k = 0; k <= highest_harmonic(d, u, K); ++k) {
+            tracked.push_back({u, k});
+            rep.errors.push_back({u + " k=" + std::to_string(k), {}, {}, {}});
+        }
+    }
+    const bool has_velocity = m.velocity.has_value();
+    std::vector<double> mean_coefficients;
+    if (has_velocity) {
+        rep.errors.push_back({"mean(" + *m.velocity + ")", {}, {}, {}});
+        for (const auto& e : d.mean_velocity) mean_coefficients.push_back(d.value(e));
+    }
+
+    const std::size_t n = system.state().size();
+    double scale = 1.0;  // max |unknown| over all orbits
+    CompiledRhs smallest;
+    CompiledOrbit smallest_orbit;
+    for (std::size_t i = 0; i < opt.etas.size(); ++i) {
+        const double eta = opt.etas[i];
+        const std::string where = "model '" + m.name + "' at " + rep.small + "=" + fmt(eta);
+        CompiledRhs rhs = system.instantiate(d, eta, K);
+        std::vector<double> guess;
+        for (const auto& s : system.state())
+            guess.push_back(ModelSystem::truncated(d, s.function, eta, K).value(0.0, s.derivative));
+        const CompiledOrbit o = in_context(where, [&] { return find_compiled_orbit(rhs, guess, opt.shooting); });
+
+        // Every unknown on the sample grid (algebraic ones from the program).
+        const std::size_t samples = o.samples.size();
+        std::vector<std::vector<double>> results(samples, std::vector<double>(rhs.results()));
+        for (std::size_t s = 0; s < samples; ++s) rhs.evaluate(o.samples[s].data(), o.t[s], results[s].data());
+        auto unknown_samples = [&](const std::string& u) {
+            const std::size_t loc = system.locate(u);
+            std::vector<double> x(samples);
+            for (std::size_t s = 0; s < samples; ++s) x[s] = loc < n ? o.samples[s][loc] : results[s][loc];
+            return x;
+        };
+        std::size_t row = 0;
+        for (const std::string& u : system.unknowns()) {
+            const std::vector<double> x = unknown_samples(u);
+            const TrigSeries series = ModelSystem::truncated(d, u, eta, K);
+            double max_err = 0;
+            for (std::size_t s = 0; s < samples; ++s) {
+                max_err = std::max(max_err, std::abs(x[s] - series.value(o.t[s])));
+                scale = std::max(scale, std::abs(x[s]));
+            }
+            rep.errors[row++].error.push_back(max_err);
+            while (row < tracked.size() && tracked[row].unknown == u && tracked[row].harmonic >= 0) {
+                const int k = tracked[row].harmonic;
+                const auto [a, b] = fourier(x, o.t, k);
+                const double A = std::size_t(k) < series.a.size() ? series.a[std::size_t(k)] : 0.0;
+                const double B = std::size_t(k) < series.b.size() ? series.b[std::size_t(k)] : 0.0;
+                rep.errors[row++].error.push_back(std::hypot(a - A, b - B));
+            }
+        }
+        if (has_velocity) {
+            const std::vector<double> v = unknown_samples(*m.velocity);
+            const double measured = periodic_mean(v);
+            double series = 0, power = 1;
+            for (int j = 0; j <= K && j < int(mean_coefficients.size()); ++j, power *= eta)
+                series += power * mean_coefficients[std::size_t(j)];
+            rep.mean_measured.push_back(measured);
+            rep.mean_series.push_back(series);
+            rep.errors.back().error.push_back(std::abs(measured - series));
+        }
+        OrbitRow orow{eta, o.spectral_radius, o.residual, o.newton_iterations};
+        rep.orbits.push_back(orow);
+        rep.max_floquet = std::max(rep.max_floquet, o.spectral_radius);
+        if (!(o.spectral_radius < 1.0))
+            rep.failures.push_back("orbit at " + rep.small + "=" + fmt(eta) + ": max |Floquet multiplier| = " +
+                                   fmt(o.spectral_radius, 6) + " >= 1");
+        if (i + 1 == opt.etas.size()) {
+            smallest = std::move(rhs);
+            smallest_orbit = o;
+        }
+    }
+
+    // Integration error: the smallest-eta orbit re-solved at 100x looser
+    // tolerance (its error is ~1/100 of the difference; the floor keeps 10x margin).
+    if (opt.tolerance_check) {
+        const CompiledOrbit loose = in_context("model '" + m.name + "' (tolerance check)", [&] {
+            return find_compiled_orbit(smallest, smallest_orbit.q, loosened(opt.shooting, 100.0));
+        });
+        const std::size_t stride = smallest_orbit.samples.size() / loose.samples.size();
+        for (std::size_t s = 0; s < loose.samples.size(); ++s)
+            for (std::size_t c = 0; c < n; ++c)
+                rep.tolerance_check =
+                    std::max(rep.tolerance_check, std::abs(smallest_orbit.samples[s * stride][c] - loose.samples[s][c]));
+    }
+    rep.floor = std::max(rep.tolerance_check / 10.0, 1e-12 * scale);
+
+    const double need = rep.predicted - opt.slack;
+    for (ErrorSeries& e : rep.errors) {
+        for (std::size_t i = 0; i < e.error.size(); ++i) {
+            e.below_floor.push_back(!(e.error[i] > rep.floor));
+            double order = kNaN;
+            if (i > 0 && !e.below_floor[i] && !e.below_floor[i - 1]) {
+                order = std::log(e.error[i - 1] / e.error[i]) / std::log(opt.etas[i - 1] / opt.etas[i]);
+                if (!(order >= need))
+                    rep.failures.push_back(e.quantity + ": observed order " + fmt(order) + " < " + fmt(need) + " (" +
+                                           rep.small + " " + fmt(opt.etas[i - 1]) + " -> " + fmt(opt.etas[i]) + ")");
+            }
+            e.order.push_back(order);
+        }
+    }
+    return rep;
+}
+
+namespace {
+nlohmann::ordered_json num(double v) {
+    if (std::isnan(v)) return nullptr;
+    return v;
+}
+}  // namespace
+
+nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
+    nlohmann::ordered_json j;
+    j["model"] = r.model;
+    j["point"] = r.point;
+    j["order"] = r.order;
+    j["small"] = r.small;
+    j["eta"] = r.etas;
+    j["state"] = r.state;
+    j["solved_for"] = r.solved_for;
+    j["integration_tolerance"] = r.tolerance;
+    j["predicted_order"] = int(r.predicted);
+    j["slack"] = r.slack;
+    j["tolerance_vs_100x_difference"] = r.tolerance_check;
+    j["roundoff_floor"] = r.floor;
+    auto& errs = j["errors"];
+    errs = nlohmann::ordered_json::array();
+    for (const auto& e : r.errors) {
+        nlohmann::ordered_json x;
+        x["quantity"] = e.quantity;
+        x["error"] = e.error;
+        x["order"] = nlohmann::ordered_json::array();
+        for (double o : e.order) x["order"].push_back(num(o));
+        x["below_floor"] = e.below_floor;
+        errs.push_back(x);
+    }
+    if (!r.mean_measured.empty()) {
+        j["mean_velocity"] = {{"measured", r.mean_measured}, {"series", r.mean_series}};
+    }
+    j["orbits"] = nlohmann::ordered_json::array();
+    for (const auto& o : r.orbits)
+        j["orbits"].push_back({{"eta", o.eta}, {"max_floquet", o.floquet}, {"residual", o.residual},
+                               {"newton_iterations", o.newton_iterations}});
+    j["max_floquet"] = r.max_floquet;
+    j["ok"] = r.ok();
+    j["failures"] = r.failures;
+    return j;
+}
+
+std::string format_tables(const ModelConvergenceReport& r) {
+    std::ostringstream os;
+    char buf[256];
+    auto join = [](const std::vector<std::string>& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+        return s;
+    };
+    os << "verify     model '" << r.model << "' (its own equations, integrated), order K = " << r.order << " at "
+       << r.point << "\n";
+    os << "           solved for " << join(r.solved_for) << "; state (" << join(r.state) << "); "
+       << r.program_size << " instructions; integration tol " << fmt(r.tolerance, 1) << "\n";
+    os << "\n|x - x_K|: max over the orbit and per harmonic k (|c_k - c_k,K|), observed order in parentheses"
+       << " (predicted " << r.predicted << ", pass if >= " << r.predicted - r.slack << "; * = below the round-off floor "
+       << fmt(r.floor, 3) << ", not judged)\n";
+    std::snprintf(buf, sizeof buf, "%-14s", "quantity");
+    os << buf;
+    for (double e : r.etas) {
+        std::snprintf(buf, sizeof buf, " %19s", (r.small + "=" + fmt(e)).c_str());
+        os << buf;
+    }
+    os << "\n";
+    for (const auto& e : r.errors) {
+        std::snprintf(buf, sizeof buf, "%-14s", e.quantity.c_str());
+        os << buf;
+        for (std::size_t i = 0; i < e.error.size(); ++i) {
+            std::string cell = fmt(e.error[i], 4);
+            char tmp[64];
+            std::snprintf(tmp, sizeof tmp, "%.3e%s", e.error[i], e.below_floor[i] ? "*" : "");
+            cell = tmp;
+            if (!std::isnan(e.order[i])) {
+                std::snprintf(tmp, sizeof tmp, " (%.2f)", e.order[i]);
+                cell += tmp;
+            }
+            std::snprintf(buf, sizeof buf, " %19s", cell.c_str());
+            os << buf;
+        }
+        os << "\n";
+    }
+    if (!r.mean_measured.empty()) {
+        os << "\nmean velocity: integrated vs series\n";
+        for (std::size_t i = 0; i < r.etas.size(); ++i) {
+            std::snprintf(buf, sizeof buf, "%8g %22.15e %22.15e\n", r.etas[i], r.mean_measured[i], r.mean_series[i]);
+            os << buf;
+        }
+    }
+    os << "\norbits: max |Floquet multiplier| ";
+    for (const auto& o : r.orbits) os << fmt(o.floquet, 6) << " ";
+    os << "; integration check at the smallest " << r.small << ": |orbit(tol) - orbit(100 tol)| = "
+       << fmt(r.tolerance_check, 3) << "\n";
+    if (r.ok()) {
+        os << "verify     passed\n";
+    } else {
+        for (const auto& f : r.failures) os << "FAILED     " << f << "\n";
+    }
+    return os.str();
+}
+
+}  // namespace bristlebot::verify
