@@ -125,7 +125,8 @@ Runner add_verify_command(CLI::App& app) {
             throw UsageError("verify needs --at NAME=VALUE,... giving every parameter of model '" + model->name + "'");
         if (!o->plot.empty() && !paper) throw UsageError("--plot is available for the bristle-bot model only");
         const ParameterPoint point = ParameterPoint::parse(o->at.empty() && paper ? kDefaultPoint : o->at, *model);
-        if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
+        if (!point.all_numeric() && !(model->parameters.empty() && model->angles.empty()))
+            throw UsageError("verify needs a numeric value for every parameter (--at)");
         if (!o->json.empty()) check_output_path(o->json, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
         std::ostream& tables = o->json == "-" ? std::cerr : std::cout;

@@ -63,7 +63,10 @@ ShootingOptions loosened(ShootingOptions s, double factor) {
 
 ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,
                                              const ModelConvergenceOptions& opt) {
-    if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
+    // (An empty point of a model without parameters is numeric too.)
+    const bool parameterless = model->parameters.empty() && model->angles.empty();
+    if (!point.all_numeric() && !parameterless)
+        throw UsageError("verify needs a numeric value for every parameter (--at)");
     if (opt.order < 0) throw UsageError("--order must be non-negative");
     if (opt.etas.size() < 2) throw UsageError("verify needs at least two values of eta (--eta)");
     for (double e : opt.etas)

@@ -176,6 +176,20 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
         b(unsigned(i), 0) = -equations[i].subs(zero);
         vars(unsigned(i), 0) = tops[i];
     }
+    // At the zero-order state the matrix must be regular, or the solved
+    // right-hand side is singular exactly where the orbit lives.
+    {
+        exmap rest;
+        for (const FunctionDecl& f : m.functions) {
+            const ex value = f.unknown ? f.zero_order : f.fixed_part.subs(m.small == 0);
+            for (int k = 0; k <= m.max_derivative(f.name); ++k)
+                rest[m.derivative_symbol(f.name, k)] = k == 0 ? value : (f.unknown ? ex(0) : value.diff(m.tau, k));
+        }
+        rest[m.small] = 0;
+        if (normal(A.determinant().subs(rest, subs_options::no_pattern)).is_zero())
+            throw ModelError(where + ": the equations cannot be solved for " + top_list +
+                             " at the zero-order state (their coefficient matrix is singular there)");
+    }
     matrix solution;
     try {
         solution = A.solve(vars, b);

@@ -23,24 +23,24 @@
 #include <string>
 #include <vector>
 
-namespace generated = bristlebot::generated::order4;
+namespace gen = bristlebot::generated::order4;
 using namespace bristlebot;
 
 namespace {
 
-using SeriesFunction = double (*)(const generated::Parameters&, double, double);
+using SeriesFunction = double (*)(const gen::Parameters&, double, double);
 struct Unknown {
     const char* name;
     SeriesFunction value;
 };
-#define U(n) Unknown{#n, static_cast<SeriesFunction>(&generated::n)},
+#define U(n) Unknown{#n, static_cast<SeriesFunction>(&gen::n)},
 const Unknown unknowns[] = {GALLERY_UNKNOWNS};
 #undef U
 
 }  // namespace
 
 int main() try {
-    const int K = generated::order;
+    const int K = gen::order;
     std::vector<double> etas = {0.2, 0.1, 0.05, 0.025};
     for (double& eta : etas) eta *= GALLERY_ETA_SCALE;
     auto model = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/" GALLERY_MODEL ".model"));
@@ -53,7 +53,7 @@ int main() try {
     // comes from the generated code.
     const Derivation d = derive(model, point, dopt);
     const verify::ModelSystem system(model);
-    const generated::Parameters p{};
+    const gen::Parameters p{};
     const ShootingOptions shooting = verify::ModelConvergenceOptions::default_shooting();
 
     struct Column {
@@ -85,7 +85,7 @@ int main() try {
             }
             columns[c++].error.push_back(err);
         }
-        if (GALLERY_HAS_VELOCITY) columns[c].error.push_back(std::abs(periodic_mean(velocity) - generated::mean_velocity_sum(p, eta)));
+        if (GALLERY_HAS_VELOCITY) columns[c].error.push_back(std::abs(periodic_mean(velocity) - gen::mean_velocity_sum(p, eta)));
     }
 
     const double floor = 1e-11 * scale, need = K + 1 - 0.3;

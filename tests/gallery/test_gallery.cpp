@@ -260,6 +260,8 @@ TEST_CASE("unintegrable_models") {
           "model 'm': equation 2 involves none of x', y (an algebraic relation between the unknowns cannot be integrated)");
     CHECK(system_error(head + "equation x' + y' + x - eta*cos(tau)\nequation 2*x' + 2*y' + y\n") ==
           "model 'm': the equations cannot be solved for x', y' (their coefficient matrix is singular)");
+    CHECK(system_error(head + "equation x*x'' + a*x - eta*cos(tau)\nequation y' + y\n") ==
+          "model 'm': the equations cannot be solved for x'', y' at the zero-order state (their coefficient matrix is singular there)");
     CHECK(system_error(head + "equation x' + a*x - eta*cos(tau)\n") ==
           "model 'm': the unknown y appears in no equation");
     CHECK(system_error("model m \"m\"\nsmall eta\nunknown x = 0\nunknown y = 0\nequation x - eta*cos(tau)\nequation y - x\n") ==
