@@ -111,6 +111,23 @@ private:
     const Model& model_;
 };
 
+// Cofactor expansion along the first row: the same expression on every run
+// (the matrices are small: one row per unknown).
+ex determinant(const std::vector<std::vector<ex>>& M) {
+    const std::size_t n = M.size();
+    if (n == 1) return M[0][0];
+    ex sum = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+        if (M[0][j].is_zero()) continue;
+        std::vector<std::vector<ex>> minor(n - 1);
+        for (std::size_t i = 1; i < n; ++i)
+            for (std::size_t c = 0; c < n; ++c)
+                if (c != j) minor[i - 1].push_back(M[i][c]);
+        sum += (j % 2 == 0 ? 1 : -1) * M[0][j] * determinant(minor);
+    }
+    return sum;
+}
+
 }  // namespace
 
 ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(model)) {
@@ -154,28 +171,36 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
     if (state_.empty()) throw ModelError(where + ": no unknown is differentiated; there is no ODE to integrate");
 
     // A x = -b with A = d(equations)/d(tops): the tops must enter linearly.
+    // normal() only decides (linearity, singularity); the compiled solution
+    // is built by Cramer's rule with cofactor determinants, without normal(),
+    // whose result can depend on GiNaC's hash order (and so would the last
+    // bits of every integrated value).
     const std::size_t n = tops.size();
-    const unsigned size = static_cast<unsigned>(n);
-    matrix A(size, size), b(size, 1), vars(size, 1);
+    std::vector<std::vector<ex>> A(n, std::vector<ex>(n));
+    std::vector<ex> b(n);
     exmap zero;
     for (const ex& t : tops) zero[t] = 0;
     for (std::size_t i = 0; i < n; ++i) {
         bool involves = false;
         for (std::size_t j = 0; j < n; ++j) {
-            const ex a = normal(equations[i].diff(ex_to<symbol>(tops[j])));
+            const ex a = equations[i].diff(ex_to<symbol>(tops[j]));
+            const ex simplified = normal(a);
             for (const ex& t : tops)
-                if (a.has(t))
+                if (simplified.has(t))
                     throw ModelError(where + ": equation " + std::to_string(i + 1) + " is not linear in " + top_list +
                                      " (verify solves the equations for the highest derivatives)");
-            involves = involves || !a.is_zero();
-            A(unsigned(i), unsigned(j)) = a;
+            involves = involves || !simplified.is_zero();
+            A[i][j] = a;
         }
         if (!involves)
             throw ModelError(where + ": equation " + std::to_string(i + 1) + " involves none of " + top_list +
                              " (an algebraic relation between the unknowns cannot be integrated)");
-        b(unsigned(i), 0) = -equations[i].subs(zero);
-        vars(unsigned(i), 0) = tops[i];
+        b[i] = -equations[i].subs(zero);
     }
+    const ex det = determinant(A);
+    if (normal(det).is_zero())
+        throw ModelError(where + ": the equations cannot be solved for " + top_list +
+                         " (their coefficient matrix is singular)");
     // At the zero-order state the matrix must be regular, or the solved
     // right-hand side is singular exactly where the orbit lives.
     {
@@ -186,16 +211,15 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
                 rest[m.derivative_symbol(f.name, k)] = k == 0 ? value : (f.unknown ? ex(0) : value.diff(m.tau, k));
         }
         rest[m.small] = 0;
-        if (normal(A.determinant().subs(rest, subs_options::no_pattern)).is_zero())
+        if (normal(det.subs(rest, subs_options::no_pattern)).is_zero())
             throw ModelError(where + ": the equations cannot be solved for " + top_list +
                              " at the zero-order state (their coefficient matrix is singular there)");
     }
-    matrix solution;
-    try {
-        solution = A.solve(vars, b);
-    } catch (const std::exception&) {
-        throw ModelError(where + ": the equations cannot be solved for " + top_list +
-                         " (their coefficient matrix is singular)");
+    std::vector<ex> solution(n);
+    for (std::size_t j = 0; j < n; ++j) {
+        std::vector<std::vector<ex>> Aj = A;
+        for (std::size_t i = 0; i < n; ++i) Aj[i][j] = b[i];
+        solution[j] = determinant(Aj) / det;
     }
 
     // Program inputs: state, tau, small, parameters, given functions.
@@ -212,7 +236,7 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
         for (int k = 0; k <= m.max_derivative(f.name); ++k) {
             const ex s = m.derivative_symbol(f.name, k);
             bool used = false;
-            for (unsigned i = 0; i < n; ++i) used = used || solution(i, 0).has(s);
+            for (const ex& x : solution) used = used || x.has(s);
             if (!used) continue;
             given_.emplace_back(f.name, k);
             inputs[s] = next++;
@@ -226,13 +250,13 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
         std::size_t u = 0;
         while (tops_[u].first != s.function) ++u;
         const ex rhs = s.derivative + 1 < tops_[u].second ? ex(m.derivative_symbol(s.function, s.derivative + 1))
-                                                          : solution(unsigned(u), 0);
+                                                          : solution[u];
         results.push_back(compiler.compile(rhs));
     }
     for (const std::string& a : algebraic_) {
         std::size_t u = 0;
         while (tops_[u].first != a) ++u;
-        results.push_back(compiler.compile(solution(unsigned(u), 0)));
+        results.push_back(compiler.compile(solution[u]));
     }
     for (std::uint32_t r : results) program_.add_result(r);
 }
