@@ -42,6 +42,8 @@ add_custom_target(layering ALL
   VERBATIM)
 
 install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model derivations/modulated_pole.model
+              derivations/duffing.model derivations/shaken_floor.model derivations/bristlebot_transverse.model
+              derivations/twoleg.model derivations/pendulum.model
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bristlebot/derivations)
 install(DIRECTORY derivations/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/bristlebot/derivations)
 

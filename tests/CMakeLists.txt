@@ -42,6 +42,7 @@ add_subdirectory(radius)
 add_subdirectory(physical)
 add_subdirectory(model)
 add_subdirectory(rings)
+add_subdirectory(gallery)
 
 add_executable(check_forced check/check_forced.cpp)
 target_link_libraries(check_forced PRIVATE bristlebot_check bristlebot_emit)

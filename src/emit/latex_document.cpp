@@ -17,7 +17,16 @@ const std::set<std::string> kGreek = {"alpha", "beta",  "gamma", "delta", "epsil
                                       "iota",  "kappa", "lambda", "mu",   "nu",      "xi",    "pi",    "rho",
                                       "sigma", "tau",   "upsilon", "phi", "chi",     "psi",   "omega"};
 
-std::string tex_name(const std::string& name) { return kGreek.count(name) ? "\\" + name : name; }
+// A model name in math mode: Greek letters as commands, a trailing number as a
+// subscript (alpha2 -> \alpha_{2}, c1 -> c_{1}).
+std::string tex_name(const std::string& name) {
+    std::size_t digits = name.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+    if (digits > 0 && digits < name.size()) return tex_name(name.substr(0, digits)) + "_{" + name.substr(digits) + "}";
+    return kGreek.count(name) ? "\\" + name : name;
+}
+// tan of an angle parameter: \tan\alpha, \tan phi0.
+std::string tex_tan(const std::string& angle) { return "\\tan" + std::string(kGreek.count(angle) ? "" : " ") + tex_name(angle); }
 
 // ---------------------------------------------------------------------------
 // Width estimate of a piece of math LaTeX, in points at 10pt.
@@ -108,7 +117,7 @@ public:
             const auto& ang = m.angles()[a];
             const std::string ph = std::string("\\TANANGLE") + char('A' + a);
             rename_[ang.tan_symbol] = realsymbol(ang.tan_symbol.get_name(), ph);
-            post_.push_back({ph, "\\tan" + std::string(kGreek.count(ang.name) ? "" : " ") + tex_name(ang.name)});
+            post_.push_back({ph, tex_tan(ang.name)});
         }
         for (const auto& f : m.functions())
             for (int k = 0; k <= m.max_derivative(f.name); ++k) {
@@ -399,7 +408,7 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
         first = false;
     };
     for (const auto& p : m.parameters()) param_line(tex_name(p.name), p.symbol);
-    for (const auto& a : m.angles()) param_line("\\tan" + tex_name(a.name), a.tan_symbol);
+    for (const auto& a : m.angles()) param_line(tex_tan(a.name), a.tan_symbol);
     body << " (symbols without a value are kept symbolic).\n";
 
     // Pre-pass: name all factors by preparing every expression in order.
