@@ -2,6 +2,7 @@
 // bristle-bot model (and of other models written as .model files).
 #include "cli/command.h"
 #include "base/errors.h"
+#include "emit/output_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -41,7 +42,11 @@ int main(int argc, char** argv) {
     // The one place where failures become exit codes (src/base/errors.h).
     try {
         for (auto& [sub, run] : runners)
-            if (sub->parsed()) return run();
+            if (sub->parsed()) {
+                const int status = run();
+                finish_stdout();  // a buffered write that failed (a full disk) is an error, not status 0
+                return status;
+            }
     } catch (const InternalError& e) {
         std::cerr << "bristlebot: internal error (a bug; please report it): " << e.what() << "\n";
         return 3;

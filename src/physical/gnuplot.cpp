@@ -1,12 +1,16 @@
 #include "physical/gnuplot.h"
 
+#include "base/errors.h"
 #include "emit/output_file.h"
 
-#include "model/parameter_point.h"  // UsageError
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
+#include <fstream>
+#include <sstream>
 
 namespace bristlebot::physical {
 
@@ -19,6 +23,45 @@ std::string terminal_for(const std::string& path) {
     if (ext == ".png") return "set terminal pngcairo size 1200,800 enhanced font 'Helvetica,14' background rgb 'white'";
     throw UsageError("--plot file must end in .svg or .png (got '" + path + "')");
 }
+
+std::string quoted(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// gnuplot's first diagnostic line, printable characters only, for the one error line.
+std::string first_line(const std::string& text) {
+    std::string line;
+    for (char c : text) {
+        if (c == '\n' && !line.empty()) break;
+        if (c >= 0x20 && c < 0x7f) line += c;
+        if (line.size() >= 120) break;
+    }
+    return line;
+}
+
+// A private directory for gnuplot's image and diagnostics, removed on scope exit.
+struct ScratchDirectory {
+    fs::path path;
+    ScratchDirectory() {
+        const char* env = std::getenv("TMPDIR");
+        std::string pattern = (fs::path(env && *env ? env : "/tmp") / "bristlebot-plot.XXXXXX").string();
+        if (!mkdtemp(pattern.data())) throw UsageError("cannot create a temporary directory for gnuplot");
+        path = pattern;
+    }
+    ~ScratchDirectory() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
 }  // namespace
 
 void check_plot_path(const std::string& path, bool force) {
@@ -28,23 +71,27 @@ void check_plot_path(const std::string& path, bool force) {
 
 void render_gnuplot(const std::string& script, const std::string& path, bool force) {
     check_plot_path(path, force);
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const fs::path tmp = dir / ("." + target.filename().string() + ".tmp");
-    std::string quoted = tmp.string();
-    for (std::size_t p = 0; (p = quoted.find('\'', p)) != std::string::npos; p += 2) quoted.insert(p, "'");
-    FILE* gp = popen("gnuplot 2>&1", "w");
-    if (!gp) throw std::runtime_error("cannot run gnuplot (is it installed?)");
-    const std::string full = terminal_for(path) + "\nset output '" + quoted + "'\n" + script + "\nunset output\n";
+    // gnuplot writes into a private directory (its diagnostics into a file
+    // there, never onto our stdout); the image then goes through the one
+    // output writer, like every other output file.
+    const ScratchDirectory scratch;
+    const fs::path image = scratch.path / ("plot" + fs::path(path).extension().string());
+    const fs::path log = scratch.path / "gnuplot.log";
+    std::string image_name = image.string();
+    for (std::size_t p = 0; (p = image_name.find('\'', p)) != std::string::npos; p += 2) image_name.insert(p, "'");
+    const std::string command = "gnuplot >" + quoted(log.string()) + " 2>&1";
+    FILE* gp = popen(command.c_str(), "w");
+    if (!gp) throw UsageError("cannot run gnuplot (is it installed?)");
+    const std::string full = terminal_for(path) + "\nset output '" + image_name + "'\n" + script + "\nunset output\n";
     std::fwrite(full.data(), 1, full.size(), gp);
     const int status = pclose(gp);
     std::error_code ec;
-    if (status != 0 || !fs::exists(tmp) || fs::file_size(tmp) == 0) {
-        fs::remove(tmp, ec);
-        throw std::runtime_error("gnuplot failed to write " + path + " (exit status " + std::to_string(status) + ")");
+    if (status != 0 || !fs::exists(image, ec) || fs::file_size(image, ec) == 0) {
+        const std::string why = first_line(read_file(log));
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 127) throw UsageError("cannot run gnuplot (is it installed?)");
+        throw UsageError("gnuplot failed to draw " + path + (why.empty() ? std::string() : ": " + why));
     }
-    fs::rename(tmp, target, ec);
-    if (ec) throw UsageError("cannot write " + path + ": " + ec.message());
+    write_output_file(path, read_file(image), force);
 }
 
 }  // namespace bristlebot::physical

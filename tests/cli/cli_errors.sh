@@ -36,7 +36,7 @@ expect_error "zero denominator" "zero denominator" derive --order 2 --at xi=1/0
 expect_error "malformed --at" "expected NAME=VALUE" derive --order 2 --at xi
 expect_error "unknown option" "error" derive --order 2 --frobnicate
 expect_error "unknown sub-command" "error" frobnicate
-expect_error "existing output" "exists" derive --order 1 --json "$work" 
+expect_error "output is a directory" "is a directory" derive --order 1 --json "$work"
 expect_error "unknown route" "route" derive --order 2 --route sideways
 expect_error "route and model" "either --route or --model" derive --order 2 --route forced --model bristlebot
 expect_error "unwritable output" "cannot write" derive --order 1 --json /nonexistent-dir/x.json
