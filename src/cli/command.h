@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -25,7 +26,34 @@ Runner add_sweep_command(CLI::App& app);
 // Shared helpers.
 std::shared_ptr<const Model> load_model(const std::string& path_or_name);
 int parse_order(const std::string& text);
-// Writes text to path atomically (temporary file + rename); "-" is stdout.
-void write_output(const std::string& path, const std::string& text, bool force);
+// A short printable excerpt of user input for an error message.
+std::string excerpt(const std::string& text);
+
+// The cost of a request, estimated before it starts from the measured
+// growth of the engine on the bristle-bot (docs/benchmarks.md; one core of
+// the reference machine): seconds of one derive() with these options, at a
+// point where every parameter has a value (numeric_point) or not.
+double estimated_derive_seconds(const DerivationOptions& options, bool numeric_point);
+// Requests estimated beyond this need --yes (README, "Limits").
+constexpr double kCostLimitSeconds = 120;
+// UsageError naming the request and its estimate if seconds > kCostLimitSeconds and !yes.
+void check_cost(const std::string& request, double seconds, bool yes);
+
+// Progress of a long derivation on stderr: one line per order, redrawn in
+// place, only when stderr is a terminal and the run has lasted over a
+// second; cleared when the object goes away.
+class OrderProgress {
+public:
+    OrderProgress();
+    ~OrderProgress();
+    OrderProgress(const OrderProgress&) = delete;
+    OrderProgress& operator=(const OrderProgress&) = delete;
+    // Installs the reporting callback into options (if stderr is a terminal).
+    void attach(DerivationOptions& options);
+
+private:
+    bool enabled_, drawn_ = false;
+    std::chrono::steady_clock::time_point start_;
+};
 
 }  // namespace bristlebot::cli

@@ -22,6 +22,7 @@ struct DeriveOptions {
     bool check = false;
     bool force = false;
     bool no_reversal = false;
+    bool yes = false;
 };
 
 // An exact expression for a terminal: itself if short, else its size.
@@ -65,7 +66,7 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
         out << "reversal   " << m.reversal->parameter << "_inv = sum " << eta << "^p delta_p (with "
             << m.reversal->eliminated << " = " << exact_string(m.reversal->elimination) << "):\n";
         for (std::size_t p = 0; p < d.omega_inv.size(); ++p)
-            if (!d.omega_inv[p].is_zero()) show("delta_" + std::to_string(p), d.omega_inv[p]);
+            if (!d.omega_inv[p].is_zero()) show("delta_" + std::to_string(p), canonical_quotient(d.omega_inv[p]));
     }
     if (m.forcing && !d.rho.is_zero()) {
         out << "forcing    first harmonic of " << *m.forcing << " = " << exact_string(m.forcing_scale) << " * r0, r0 = sum r_j "
@@ -101,6 +102,7 @@ Runner add_derive_command(CLI::App& app) {
     app.add_flag("--check", o->check, "Also run the independent residual self-check");
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency series");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
+    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         if (!o->route.empty() && !o->model.empty()) throw UsageError("give either --route or --model, not both");
         const std::string model_name =
@@ -117,14 +119,23 @@ Runner add_derive_command(CLI::App& app) {
         } else if (o->digits > 0) {
             throw UsageError("--digits needs --numeric");
         }
+        check_cost("derive --order " + std::to_string(opts.order) + (o->numeric ? " --numeric" : "") +
+                       (point.all_numeric() ? "" : " with symbolic parameters"),
+                   estimated_derive_seconds(opts, point.all_numeric()), o->yes);
+        check_output_paths({{"--json", o->json}}, o->force);
+        OrderProgress progress;
+        progress.attach(opts);
         const Derivation d = derive(model, point, opts);
         ResidualReport report;
         if (o->check) report = check_residual(d);
         if (!o->json.empty()) {
-            write_output(o->json, to_json(d).dump(1) + "\n", o->force);
+            write_output_file(o->json, to_json(d).dump(1) + "\n", o->force);
             if (o->json == "-") return (o->check && !report.ok) ? 1 : 0;
         }
-        print_summary(d, o->check ? &report : nullptr, o->json.empty() ? std::cout : std::cerr);
+        std::ostringstream text;
+        print_summary(d, o->check ? &report : nullptr, text);
+        if (o->json.empty()) write_stdout(text.str());
+        else std::cerr << text.str();
         return (o->check && !report.ok) ? 1 : 0;
     };
 }

@@ -18,6 +18,7 @@ struct ExportOptions {
     std::string latex, cpp, format;
     std::string basename;
     bool force = false;
+    bool yes = false;
 };
 
 }  // namespace
@@ -32,6 +33,7 @@ Runner add_export_command(CLI::App& app) {
     app.add_option("--basename", o->basename, "File stem of the C++ files (default bristlebot_order<K>)");
     app.add_option("--format", o->format, "Output format for --output-style use: latex or cpp (optional check)");
     app.add_flag("--force", o->force, "Overwrite existing files");
+    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         if (!o->format.empty() && o->format != "latex" && o->format != "cpp")
             throw UsageError("unknown export format '" + o->format + "' (expected latex or cpp)");
@@ -41,6 +43,11 @@ Runner add_export_command(CLI::App& app) {
         namespace fs = std::filesystem;
         const int order = parse_order(o->order);
         const std::string stem = o->basename.empty() ? "bristlebot_order" + std::to_string(order) : o->basename;
+        // A file stem, not a path: the files stay inside the --cpp directory.
+        if (stem.empty() || stem[0] == '.' || stem.size() > 100 ||
+            stem.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") != std::string::npos)
+            throw UsageError("--basename must be a file stem of letters, digits, '_', '-' and '.' (not starting with '.'; got '" +
+                             excerpt(stem) + "')");
         fs::path header, source;
         if (!o->cpp.empty()) {
             const fs::path dir(o->cpp);
@@ -52,22 +59,26 @@ Runner add_export_command(CLI::App& app) {
             }
             header = dir / (stem + ".h");
             source = dir / (stem + ".cpp");
-            for (const auto& p : {header, source}) check_output_path(p.string(), o->force);
         }
-        if (!o->latex.empty()) check_output_path(o->latex, o->force);
+        check_output_paths({{"--cpp (header)", header.string()}, {"--cpp (source)", source.string()}, {"--latex", o->latex}},
+                           o->force);
         auto model = load_model(o->model);
         DerivationOptions opts;
         opts.order = order;
         const ParameterPoint point = ParameterPoint::parse(o->at, *model);
+        check_cost("export --order " + std::to_string(order) + (point.all_numeric() ? "" : " with symbolic parameters"),
+                   estimated_derive_seconds(opts, point.all_numeric()), o->yes);
+        OrderProgress progress;
+        progress.attach(opts);
         const Derivation d = derive(model, point, opts);
         if (!o->cpp.empty()) {
             const CppCode code = cpp_code(d, stem);
-            write_output(header.string(), code.header, o->force);
-            write_output(source.string(), code.source, o->force);
+            write_output_file(header.string(), code.header, o->force);
+            write_output_file(source.string(), code.source, o->force);
             std::cerr << "wrote " << header.string() << " and " << source.string() << "\n";
         }
         if (!o->latex.empty()) {
-            write_output(o->latex, latex_document(d, paper_errata(*d.model)), o->force);
+            write_output_file(o->latex, latex_document(d, paper_errata(*d.model)), o->force);
             if (o->latex != "-") std::cerr << "wrote " << o->latex << "\n";
         }
         return 0;

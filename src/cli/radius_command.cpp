@@ -16,6 +16,7 @@ struct RadiusOptions {
     std::string json;
     unsigned digits = 50;
     bool force = false;
+    bool yes = false;
 };
 }  // namespace
 
@@ -29,7 +30,9 @@ Runner add_radius_command(CLI::App& app) {
         ->default_str("50");
     app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
+    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
+        check_output_paths({{"--json", o->json}}, o->force);
         auto model = load_model(o->model);
         const ParameterPoint point = ParameterPoint::parse(o->at, *model);
         if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name + "' (--at)");
@@ -38,6 +41,10 @@ Runner add_radius_command(CLI::App& app) {
         opts.reversal = false;
         opts.ring = o->digits > 0 ? RingKind::Float : RingKind::Double;
         opts.digits = o->digits;
+        check_cost("radius --order " + std::to_string(opts.order) + " --digits " + std::to_string(opts.digits),
+                   estimated_derive_seconds(opts, true), o->yes);
+        OrderProgress progress;
+        progress.attach(opts);
         const Derivation d = derive(model, point, opts);
         resum::RadiusReport report;
         try {
@@ -46,10 +53,10 @@ Runner add_radius_command(CLI::App& app) {
             throw UsageError(e.what());
         }
         if (!o->json.empty()) {
-            write_output(o->json, resum::to_json(report).dump(1) + "\n", o->force);
+            write_output_file(o->json, resum::to_json(report).dump(1) + "\n", o->force);
             if (o->json == "-") return 0;
         }
-        std::cout << resum::format_table(report);
+        write_stdout(resum::format_table(report));
         return 0;
     };
 }

@@ -22,7 +22,7 @@ struct SweepCliOptions {
     double from = NAN, to = NAN;
     int points = 41;
     unsigned threads = 0;
-    bool simulate = false, force = false;
+    bool simulate = false, force = false, yes = false;
 };
 
 std::string g(double v, int digits = 6) {
@@ -49,17 +49,30 @@ std::string summary(const physical::SweepResult& r) {
     s += "sweep      " + std::to_string(r.rows.size()) + " points, " + g(r.options.from_hz) + " .. " + g(r.options.to_hz) +
          " Hz, series through r0^" + std::to_string(r.options.order) + (r.options.simulate ? ", simulated" : "") + ", " +
          g(r.seconds, 3) + " s\n";
+    using physical::PointStatus;
+    const std::size_t outside = r.rows.size() - r.count(PointStatus::Ok);
+    if (outside > 0)
+        s += "           " + std::to_string(outside) + " of them outside the model's regime (series: " +
+             std::to_string(r.count(PointStatus::NoContact)) + " with n <= 0, " + std::to_string(r.count(PointStatus::Diverging)) +
+             " beyond the radius of convergence): empty values, status column\n";
+    if (r.options.simulate && r.count_simulated(PointStatus::NoPeriodicOrbit) > 0)
+        s += "           " + std::to_string(r.count_simulated(PointStatus::NoPeriodicOrbit)) +
+             " simulated points without a periodic orbit: empty values, sim_status column\n";
     const int top = r.options.order - r.options.order % 2;
     s += "      f [Hz]   vbar_K [mm/s]       [BL/s]    min n" + std::string(r.options.simulate ? "   vbar_sim [mm/s]" : "") + "\n";
     const std::size_t step = std::max<std::size_t>(1, r.rows.size() / 10);
     for (std::size_t i = 0; i < r.rows.size(); i += step) {
         const auto& row = r.rows[i];
         char line[160];
-        std::snprintf(line, sizeof line, "%12.5g %15.6g %12.4g %8.4f", row.f_hz, 1e3 * row.series.vbar(top),
-                      row.series.vbar(top) / r.robot.body_length, row.series.min_n);
+        if (row.status == PointStatus::Ok)
+            std::snprintf(line, sizeof line, "%12.5g %15.6g %12.4g %8.4f", row.f_hz, 1e3 * row.series.vbar(top),
+                          row.series.vbar(top) / r.robot.body_length, row.series.min_n);
+        else
+            std::snprintf(line, sizeof line, "%12.5g %28s %8.4f", row.f_hz, physical::status_name(row.status), row.series.min_n);
         s += line;
         if (r.options.simulate) {
-            std::snprintf(line, sizeof line, " %17.6g", 1e3 * row.sim.vbar);
+            if (row.sim_status == PointStatus::Ok) std::snprintf(line, sizeof line, " %17.6g", 1e3 * row.sim.vbar);
+            else std::snprintf(line, sizeof line, " %17s", physical::status_name(row.sim_status));
             s += line;
         }
         s += "\n";
@@ -86,10 +99,13 @@ Runner add_sweep_command(CLI::App& app) {
     app.add_option("--threads", o->threads, "Worker threads for --simulate (default: all cores)");
     app.add_option("--model", o->model, "Forced-route model file or name")->default_str("bristlebot_forced");
     app.add_flag("--force", o->force, "Overwrite existing output files");
+    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
     app.footer(
         "vbar = eps L cos(a) Omega sum_j r0^j mean(w_j) with c = eps/r0^2 (forced route, f = omega^2 r0 sin tau).\n"
-        "Exit status: 0 done, 2 bad input (missing/negative quantity, alpha outside (0, 90) deg, empty or\n"
-        "reversed range, normal force n <= 0 somewhere) or a numerical failure.");
+        "Points outside the model's regime (n <= 0 on the orbit, series beyond its radius, no periodic orbit)\n"
+        "are kept as rows with a status column and empty values. At most 10000 points.\n"
+        "Exit status: 0 done, 2 bad input (missing/negative/absurd quantity, alpha outside (0, 90) deg, empty or\n"
+        "reversed range, no point inside the model's regime, a model that is not the forced route) or a numerical failure.");
     return [o]() {
         physical::Robot robot;
         if (!o->robot.empty()) robot = physical::read_robot_file(o->robot);
@@ -104,13 +120,23 @@ Runner add_sweep_command(CLI::App& app) {
         opt.simulate = o->simulate;
         opt.threads = o->threads;
         opt.progress = isatty(fileno(stderr));
-        if (!o->csv.empty()) check_output_path(o->csv, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
+        check_output_paths({{"--csv", o->csv}, {"--plot", o->plot}, {"--plot-script", o->plot_script}}, o->force);
+        physical::check_sweep_options(opt);
+        {
+            // One double-ring run per point, plus the reversal (exact, order 6, ~1 s).
+            DerivationOptions per_point;
+            per_point.order = opt.order;
+            per_point.ring = RingKind::Double;
+            check_cost("sweep --points " + std::to_string(opt.points) + " --order " + std::to_string(opt.order),
+                       opt.points * std::max(0.015, estimated_derive_seconds(per_point, true)) + 1.0, o->yes);
+        }
         const auto result = physical::run_sweep(load_model(o->model), robot, opt);
-        if (!o->csv.empty()) write_output(o->csv, physical::sweep_csv(result), o->force);
+        if (!o->csv.empty()) write_output_file(o->csv, physical::sweep_csv(result), o->force);
         if (!o->plot.empty()) physical::render_gnuplot(physical::sweep_gnuplot_script(result), o->plot, o->force);
-        if (!o->plot_script.empty()) write_output(o->plot_script, physical::sweep_gnuplot_script(result), o->force);
-        (o->csv == "-" ? std::cerr : std::cout) << summary(result);
+        if (!o->plot_script.empty()) write_output_file(o->plot_script, physical::sweep_gnuplot_script(result), o->force);
+        if (o->csv == "-" || o->plot_script == "-") std::cerr << summary(result);
+        else write_stdout(summary(result));
         return 0;
     };
 }

@@ -118,12 +118,13 @@ Runner add_verify_command(CLI::App& app) {
         opts.reversal = !o->no_reversal;
         const ParameterPoint point = ParameterPoint::parse(o->at.empty() ? kDefaultPoint : o->at, *model);
         if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
-        if (!o->json.empty()) check_output_path(o->json, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
+        check_output_paths({{"--json", o->json}, {"--plot", o->plot}}, o->force);
         const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
         if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);
-        if (!o->json.empty()) write_output(o->json, verify::to_json(report).dump(1) + "\n", o->force);
-        (o->json == "-" ? std::cerr : std::cout) << verify::format_tables(report);
+        if (!o->json.empty()) write_output_file(o->json, verify::to_json(report).dump(1) + "\n", o->force);
+        if (o->json == "-") std::cerr << verify::format_tables(report);
+        else write_stdout(verify::format_tables(report));
         return report.ok() ? 0 : 1;
     };
 }
