@@ -112,11 +112,20 @@ void collect_operators(const PerturbationEngine<Ring>& engine, Derivation& d) {
     }
 }
 
+// solve_to(K) one order at a time, reporting each.
+template <class Engine>
+void solve_reporting(Engine& engine, int K, const char* stage, const DerivationOptions& options) {
+    for (int j = 0; j <= K; ++j) {
+        engine.solve_to(static_cast<std::size_t>(j));
+        if (options.progress) options.progress(stage, j, K);
+    }
+}
+
 template <class Ring>
-void run(const Ring& ring, Derivation& d) {
+void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
     ExpressionGraph graph(*d.model);
     PerturbationEngine<Ring> engine(graph, ring);
-    engine.solve_to(static_cast<std::size_t>(d.order));
+    solve_reporting(engine, d.order, "series", options);
     collect_series(engine, d);
     collect_forcing(engine, d);
     collect_operators(engine, d);
@@ -133,7 +142,7 @@ void run(const Ring& ring, Derivation& d) {
 // Velocity numerators/denominators with the model's relation substituted,
 // from a symbolic run in which the reversal parameter is free.
 std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
-                                                     const realsymbol& x) {
+                                                     const realsymbol& x, const DerivationOptions& options) {
     const Reversal& r = *m.reversal;
     exmap values = d.point.substitutions();
     values.erase(p);
@@ -150,7 +159,7 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
     SymbolicRing ring(values);
     ExpressionGraph graph(m);
     PerturbationEngine<SymbolicRing> engine(graph, ring);
-    engine.solve_to(static_cast<std::size_t>(d.order));
+    solve_reporting(engine, d.order, "reversal", options);
     const int v = m.function_index(*m.velocity);
     for (int j = 0; j <= d.order; ++j) {
         const RationalFunction mean =
@@ -190,33 +199,33 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
         case RingKind::Exact:
             d.ring = "exact";
             try {
-                run(ExactRing(values), d);
+                run(ExactRing(values), d, options);
             } catch (const std::runtime_error& e) {
                 if (std::string(e.what()).find("rational") == std::string::npos) throw;
                 d = Derivation{model, point, options.order};
                 d.ring = "symbolic";
-                run(SymbolicRing(values), d);
+                run(SymbolicRing(values), d, options);
             }
             break;
         case RingKind::Symbolic:
         case RingKind::Automatic:
             d.ring = "symbolic";
-            run(SymbolicRing(values), d);
+            run(SymbolicRing(values), d, options);
             break;
         case RingKind::Double:
             d.ring = "complex<double>";
-            run(ComplexDoubleRing(point.numeric_substitutions()), d);
+            run(ComplexDoubleRing(point.numeric_substitutions()), d, options);
             break;
         case RingKind::Float:
             d.ring = "cln-float(" + std::to_string(options.digits) + ")";
-            run(FloatRing(point.numeric_substitutions(), options.digits), d);
+            run(FloatRing(point.numeric_substitutions(), options.digits), d, options);
             break;
     }
     if (options.reversal && model->reversal && model->velocity && kind != RingKind::Double && kind != RingKind::Float) {
         const Reversal& r = *model->reversal;
         const realsymbol* p = model->parameter_symbol(r.parameter);
         const realsymbol* x = model->parameter_symbol(r.eliminated);
-        if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+        if (p && x) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x, options), *p, r.at);
     }
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;

@@ -10,6 +10,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,6 +32,10 @@ struct DerivationOptions {
     RingKind ring = RingKind::Automatic;
     unsigned digits = 50;          // Float ring precision
     bool reversal = true;          // derive omega_inv
+    // Called after each order j = 0..K of each engine run (stage "series",
+    // then "reversal" when the reversal needs a run of its own): progress
+    // reports for long runs. Empty: not called.
+    std::function<void(const char* stage, int j, int K)> progress;
 };
 
 struct Derivation {

@@ -1,33 +1,80 @@
 #include "model/parameter_point.h"
 
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace bristlebot {
 
 using namespace GiNaC;
 
+namespace {
+
+// Digits from position i on; returns the end of the run.
+std::size_t digit_run(const std::string& t, std::size_t i) {
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i;
+}
+
+// The value as typed, shortened for an error message.
+std::string shown(const std::string& text) {
+    std::string s;
+    for (const char c : text) {
+        if (s.size() >= 40) return s + "...";
+        s += (c >= 0x20 && c < 0x7f) ? c : '?';
+    }
+    return s;
+}
+
+}  // namespace
+
 numeric parse_exact_number(const std::string& text, const std::string& what) {
-    static const std::regex fraction(R"(([+-]?\d+)(?:/(\d+))?)");
-    static const std::regex decimal(R"(([+-]?)(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?)");
-    std::smatch g;
-    if (std::regex_match(text, g, fraction)) {
-        const numeric den = g[2].matched ? numeric(g[2].str().c_str()) : numeric(1);
-        if (den.is_zero()) throw UsageError("malformed number for " + what + ": '" + text + "' (zero denominator)");
-        return numeric(g[1].str().c_str()) / den;
+    // A hand-written scanner, not std::regex: libstdc++'s regex recurses per
+    // character and overflows the stack on long input. A value longer than
+    // this is a typo, not a parameter.
+    constexpr std::size_t max_length = 1000;
+    if (text.size() > max_length)
+        throw UsageError("value for " + what + " is too long (" + std::to_string(text.size()) + " characters, at most " +
+                         std::to_string(max_length) + ")");
+    const auto malformed = [&]() {
+        return UsageError("malformed number for " + what + ": '" + shown(text) +
+                          "' (expected a rational like 3/2 or a decimal like 0.25)");
+    };
+    std::size_t i = 0;
+    const bool negative = i < text.size() && text[i] == '-';
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    const std::size_t int_begin = i, int_end = digit_run(text, i);
+    i = int_end;
+    // [+-]digits/digits
+    if (int_end > int_begin && i < text.size() && text[i] == '/') {
+        const std::size_t den_end = digit_run(text, i + 1);
+        if (den_end == i + 1 || den_end != text.size()) throw malformed();
+        const numeric den(text.substr(i + 1).c_str());
+        if (den.is_zero()) throw UsageError("malformed number for " + what + ": '" + shown(text) + "' (zero denominator)");
+        const numeric num(text.substr(int_begin, int_end - int_begin).c_str());
+        return (negative ? -num : num) / den;
     }
-    if (std::regex_match(text, g, decimal) && (g[2].length() + g[3].length()) > 0 && text.find_first_of("0123456789") != std::string::npos) {
-        const std::string digits = g[2].str() + g[3].str();
-        long exponent = -static_cast<long>(g[3].length());
-        if (g[4].matched) {
-            if (g[4].length() > 6) throw UsageError("exponent out of range for " + what + ": '" + text + "'");
-            exponent += std::stol(g[4].str());
-        }
-        numeric v = numeric(digits.c_str()) * pow(numeric(10), numeric(exponent));
-        return g[1] == "-" ? -v : v;
+    // [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit
+    std::size_t frac_begin = i, frac_end = i;
+    if (i < text.size() && text[i] == '.') {
+        frac_begin = i + 1;
+        frac_end = digit_run(text, frac_begin);
+        i = frac_end;
     }
-    throw UsageError("malformed number for " + what + ": '" + text + "' (expected a rational like 3/2 or a decimal like 0.25)");
+    if (int_end == int_begin && frac_end == frac_begin) throw malformed();
+    long exponent = -static_cast<long>(frac_end - frac_begin);
+    if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+        std::size_t e = i + 1;
+        if (e < text.size() && (text[e] == '+' || text[e] == '-')) ++e;
+        const std::size_t e_end = digit_run(text, e);
+        if (e_end == e || e_end != text.size()) throw malformed();
+        if (e_end - e > 6) throw UsageError("exponent out of range for " + what + ": '" + shown(text) + "'");
+        exponent += std::stol(text.substr(i + 1));
+        i = e_end;
+    }
+    if (i != text.size()) throw malformed();
+    const std::string digits = text.substr(int_begin, int_end - int_begin) + text.substr(frac_begin, frac_end - frac_begin);
+    const numeric v = numeric(digits.c_str()) * pow(numeric(10), numeric(exponent));
+    return negative ? -v : v;
 }
 
 namespace {
@@ -60,9 +107,9 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
     while (std::getline(in, item, ',')) {
         const auto eq = item.find('=');
         if (eq == std::string::npos || eq == 0)
-            throw UsageError("malformed --at entry '" + item + "' (expected NAME=VALUE)");
+            throw UsageError("malformed --at entry '" + shown(item) + "' (expected NAME=VALUE)");
         const std::string name = item.substr(0, eq), text = item.substr(eq + 1);
-        if (given.count(name)) throw UsageError("parameter '" + name + "' given twice");
+        if (given.count(name)) throw UsageError("parameter '" + shown(name) + "' given twice");
         given[name] = parse_exact_number(text, name);
     }
     for (const auto& [name, v] : given) {
@@ -92,7 +139,7 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
                 pt.entries_.push_back({name, v, "given"});
             }
         }
-        if (!known) throw UsageError("unknown parameter '" + name + "' (known: " + known_names(model) + ")");
+        if (!known) throw UsageError("unknown parameter '" + shown(name) + "' (known: " + known_names(model) + ")");
     }
     // The model's relation between parameters (bristle-bot: xi = lambda*omega^2).
     if (model.reversal) {
