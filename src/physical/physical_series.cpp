@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 #include <string>
 
 namespace bristlebot::physical {
@@ -64,6 +65,20 @@ double min_over_period(const Derivation& d, const std::string& name, double s) {
     return lo;
 }
 
+// Amplitude sum_k |(cos_k, sin_k)| of s^j x_j for the highest nonzero j, over that of s x_1.
+double tail_ratio(const Derivation& d, const std::string& name, double s) {
+    const auto it = d.series.find(name);
+    if (it == d.series.end() || it->second.size() < 2) return 0;
+    const auto amplitude = [&](std::size_t j) {
+        double a = 0;
+        for (const Harmonic& k : it->second[j]) a += std::hypot(d.value(k.cos), d.value(k.sin));
+        return std::pow(s, static_cast<double>(j)) * a;
+    };
+    std::size_t last = it->second.size() - 1;
+    while (last > 1 && amplitude(last) == 0) --last;
+    return last > 1 ? amplitude(last) / amplitude(1) : 0;
+}
+
 }  // namespace
 
 double SeriesAtPoint::vbar(int K) const {
@@ -80,6 +95,11 @@ SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const 
     s.r0 = forcing_r0(p);
     s.c = s.normalized.eps / (s.r0 * s.r0);
     s.velocity_scale = s.normalized.eps * p.L * std::cos(p.alpha) * Omega;
+    for (const auto& [what, v] : {std::pair<const char*, double>{"lambda", s.normalized.lambda}, {"omega", s.normalized.omega},
+                                  {"c", s.c}, {"r0", s.r0}, {"tan(alpha)", std::tan(p.alpha)}})
+        if (!std::isfinite(v) || !(v > 0))
+            throw NumericFailure("at f = " + decimal(Omega / (2 * M_PI)) + " Hz the normalized parameter " + what + " = " +
+                                 decimal(v) + " is not a finite positive number: check the robot's quantities");
     const std::string spec = "lambda=" + decimal(s.normalized.lambda) + ",omega=" + decimal(s.normalized.omega) +
                              ",tan_alpha=" + decimal(std::tan(p.alpha)) + ",c=" + decimal(s.c);
     const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
@@ -90,11 +110,25 @@ SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const 
     const Derivation d = derive(forced_model, point, opt);
     for (const GiNaC::ex& m : d.mean_velocity) s.mean_w.push_back(d.value(m));
     s.min_n = min_over_period(d, "n", s.r0);
+    s.n_tail_ratio = tail_ratio(d, "n", s.r0);
     // rho_omega: f's first harmonic is omega^2 rho eta at leading order; here it is omega^2 r0,
     // and the forced n_1 has amplitude 1/rho (n = 1 + eta sin(...)).
     const double n1c = d.value(d.cos_coefficient("n", 1, 1)), n1s = d.value(d.sin_coefficient("n", 1, 1));
     s.eta_leading = s.r0 * std::hypot(n1c, n1s);
     return s;
+}
+
+void check_forced_model(const Model& m) {
+    // What series_at reads: the forced route's r0-series of n, w at
+    // (lambda, omega, tan_alpha, c). The tuned route (series in eta, with a
+    // forcing output) runs too, but gives a different expansion at the same
+    // numbers: refuse it rather than print its values as the robot's.
+    const bool forced = m.small.get_name() == "r0" && !m.forcing && m.velocity && m.function("n") && m.function("n")->unknown &&
+                        m.parameter_symbol("lambda") && m.parameter_symbol("omega") && m.parameter_symbol("c") &&
+                        m.parameter_symbol("tan_alpha");
+    if (!forced)
+        throw UsageError("model '" + m.name + "' cannot be used by sweep: it needs the forced route (small parameter r0, " +
+                         "f = omega^2 r0 sin(tau) given, n unknown), e.g. --model bristlebot_forced");
 }
 
 ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_model, const Robot& robot) {
@@ -119,6 +153,14 @@ ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_m
     const double r2 = r.r0 * r.r0;
     r.Omega_2 = r.Omega_leading * (1 + r2 * r.delta2);
     r.Omega_4 = r.Omega_leading * (1 + r2 * r.delta2 + r2 * r2 * r.delta4);
+    // 1 + r0^2 delta_2 + r0^4 delta_4 <= 0 means the corrections are not small:
+    // r0 is far outside the series' range and there is no reversal to predict.
+    for (const auto& [what, v] : {std::pair<const char*, double>{"leading", r.Omega_leading}, {"through r0^2", r.Omega_2},
+                                  {"through r0^4", r.Omega_4}})
+        if (!std::isfinite(v) || !(v > 0))
+            throw NumericFailure(std::string("the predicted reversal frequency (") + what + ") is " + decimal(v / (2 * M_PI)) +
+                                 " Hz, not a positive frequency: r0 = " + decimal(r.r0) +
+                                 " is too large for the series (lower m_e*e or stiffen the legs)");
     return r;
 }
 

@@ -35,6 +35,10 @@ struct SeriesAtPoint {
     double eta_leading = 0;            // r0/rho_omega: the tuned route's amplitude at leading order
     double min_n = 0;                  // min over tau of n_K(tau) = sum_{j<=K} r0^j n_j(tau)
     double velocity_scale = 0;         // eps L cos(a) Omega [m/s]
+    // |r0^K n_K| / |r0 n_1| (each the sum of its harmonics' amplitudes, K the
+    // highest order with n_K != 0): >= 1 means the corrections grow, the
+    // series is evaluated beyond its radius of convergence.
+    double n_tail_ratio = 0;
 
     // vbar through r0^K [m/s].
     double vbar(int K) const;
@@ -51,6 +55,11 @@ struct ReversalPrediction {
     double r0 = 0, eps = 0;
 };
 
+// UsageError unless m is a forced-route model of the bristle-bot (what
+// series_at and predict_reversal read).
+void check_forced_model(const Model& m);
+
+// NumericFailure if the predicted reversal frequency is not positive and finite.
 ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_model, const Robot& robot);
 
 }  // namespace bristlebot::physical

@@ -38,8 +38,14 @@ struct QuantityInfo {
 };
 const std::map<std::string, QuantityInfo>& quantity_table();
 
+// Every quantity except alpha must lie in [1e-12, 1e12] (SI units): beyond
+// that it is a typo or a unit error, and the scales below overflow.
+constexpr double kSmallestQuantity = 1e-12, kLargestQuantity = 1e12;
+
 // Throws UsageError naming the first quantity that is not finite and > 0,
-// or alpha outside (0, 90) degrees.
+// outside [kSmallestQuantity, kLargestQuantity], alpha outside (0, 90)
+// degrees, or a derived scale (eps, r0, c, Omega at omega = 1, lambda) that
+// is not a finite positive number within 1e-100 .. 1e100.
 void validate(const Robot& r);
 
 // The dimensional model's parameters at drive frequency Omega [rad/s].

@@ -19,13 +19,6 @@ namespace bristlebot::physical {
 
 namespace {
 
-void check_options(const SweepOptions& o) {
-    if (!std::isfinite(o.from_hz) || !(o.from_hz > 0)) throw UsageError("--from must be a positive frequency in Hz");
-    if (!std::isfinite(o.to_hz) || !(o.to_hz > o.from_hz))
-        throw UsageError("frequency range is empty or reversed: --to must be greater than --from");
-    if (o.points < 2) throw UsageError("--points must be at least 2");
-    if (o.order < 2) throw UsageError("--order must be at least 2 (the mean speed starts at r0^2)");
-}
 
 std::string fmt(double v, int digits = 12) {
     char buf[40];
@@ -33,14 +26,62 @@ std::string fmt(double v, int digits = 12) {
     return buf;
 }
 
-void check_contact(const SeriesAtPoint& s, double f_hz, int order) {
-    if (!(s.min_n > 0))
-        throw UsageError("normal force n = N/(M g) reaches " + fmt(s.min_n, 4) + " <= 0 at f = " + fmt(f_hz, 6) +
-                         " Hz (series through r0^" + std::to_string(order) +
-                         "): the feet leave the ground, outside the model; lower m_e*e or the frequency range");
+PointStatus series_status(const SeriesAtPoint& s, int order) {
+    if (!(s.min_n > 0)) return PointStatus::NoContact;
+    const int top = order - order % 2;
+    if (!std::isfinite(s.vbar(top)) || !(s.n_tail_ratio < 1)) return PointStatus::Diverging;
+    return PointStatus::Ok;
+}
+
+// The one error of a sweep with no valid point: why the first point failed.
+[[noreturn]] void no_valid_point(const SweepResult& r) {
+    const SweepRow& row = r.rows.front();
+    std::string why;
+    if (row.status == PointStatus::NoContact)
+        why = "the normal force n = N/(M g) reaches " + fmt(row.series.min_n, 4) + " <= 0 at f = " + fmt(row.f_hz, 6) +
+              " Hz (series through r0^" + std::to_string(r.options.order) +
+              "): the feet leave the ground; lower m_e*e or the frequency range";
+    else if (row.status == PointStatus::Diverging)
+        why = "the series through r0^" + std::to_string(r.options.order) + " diverges at f = " + fmt(row.f_hz, 6) +
+              " Hz (r0 = " + fmt(row.series.r0, 4) + " is beyond its radius of convergence)";
+    else
+        why = "no periodic orbit at f = " + fmt(row.f_hz, 6) + " Hz (" + row.sim_failure + ")";
+    throw UsageError("no point of the sweep lies inside the model's regime: " + why);
 }
 
 }  // namespace
+
+void check_sweep_options(const SweepOptions& o) {
+    if (!std::isfinite(o.from_hz) || !(o.from_hz > 0)) throw UsageError("--from must be a positive frequency in Hz");
+    if (!std::isfinite(o.to_hz) || !(o.to_hz > o.from_hz))
+        throw UsageError("frequency range is empty or reversed: --to must be greater than --from");
+    if (o.points < 2) throw UsageError("--points must be at least 2");
+    if (o.points > kMaxSweepPoints)
+        throw UsageError("--points " + std::to_string(o.points) + " is too many (at most " + std::to_string(kMaxSweepPoints) + ")");
+    if (o.order < 2) throw UsageError("--order must be at least 2 (the mean speed starts at r0^2)");
+}
+
+const char* status_name(PointStatus s) {
+    switch (s) {
+    case PointStatus::Ok: return "ok";
+    case PointStatus::NoContact: return "n_not_positive";
+    case PointStatus::Diverging: return "series_diverging";
+    case PointStatus::NoPeriodicOrbit: return "no_periodic_orbit";
+    }
+    return "?";
+}
+
+std::size_t SweepResult::count(PointStatus s) const {
+    std::size_t c = 0;
+    for (const SweepRow& r : rows) c += r.status == s;
+    return c;
+}
+
+std::size_t SweepResult::count_simulated(PointStatus s) const {
+    std::size_t c = 0;
+    for (const SweepRow& r : rows) c += r.simulated && r.sim_status == s;
+    return c;
+}
 
 SimulatedPoint simulate(const Robot& robot, double Omega) {
     const DimensionalSystem sys(robot_at(robot, Omega));
@@ -64,7 +105,8 @@ double simulated_reversal(const Robot& robot, double lo, double hi) {
 }
 
 SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot, const SweepOptions& options) {
-    check_options(options);
+    check_sweep_options(options);
+    check_forced_model(*forced_model);
     validate(robot);
     const auto start = std::chrono::steady_clock::now();
     SweepResult result;
@@ -82,7 +124,13 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
     const auto worker = [&]() {
         for (std::size_t i; !stop && (i = next++) < n;) {
             try {
-                result.rows[i].sim = simulate(robot, 2 * M_PI * result.rows[i].f_hz);
+                try {
+                    result.rows[i].sim = simulate(robot, 2 * M_PI * result.rows[i].f_hz);
+                } catch (const NumericFailure& e) {
+                    // Outside the model's regime at this frequency: a row, not the end of the sweep.
+                    result.rows[i].sim_status = PointStatus::NoPeriodicOrbit;
+                    result.rows[i].sim_failure = e.what();
+                }
                 result.rows[i].simulated = true;
             } catch (...) {
                 errors[i] = std::current_exception();
@@ -102,7 +150,7 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
         // This thread: every GiNaC computation.
         for (std::size_t i = 0; i < n && !stop; ++i) {
             result.rows[i].series = series_at(forced_model, robot, 2 * M_PI * result.rows[i].f_hz, options.order);
-            check_contact(result.rows[i].series, result.rows[i].f_hz, options.order);
+            result.rows[i].status = series_status(result.rows[i].series, options.order);
             report(i + 1);
         }
         if (!stop) result.reversal = predict_reversal(forced_model, robot);
@@ -121,8 +169,11 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
     bar.finish();
     for (const auto& e : errors)
         if (e) std::rethrow_exception(e);
+    const bool any_valid = result.count(PointStatus::Ok) > 0 || result.count_simulated(PointStatus::Ok) > 0;
+    if (!any_valid) no_valid_point(result);
     if (options.simulate) {
         for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (result.rows[i].sim_status != PointStatus::Ok || result.rows[i + 1].sim_status != PointStatus::Ok) continue;
             const double a = result.rows[i].sim.vbar, b = result.rows[i + 1].sim.vbar;
             if ((a < 0) != (b < 0))
                 result.simulated_reversal_hz.push_back(
@@ -140,6 +191,8 @@ std::vector<std::string> sweep_csv_columns(const SweepResult& r) {
     c.push_back("vbar_order" + std::to_string(top) + "_body_lengths_per_s");
     if (r.options.simulate)
         for (const char* s : {"vbar_sim_m_per_s", "vbar_sim_body_lengths_per_s", "sim_max_floquet", "sim_min_n"}) c.push_back(s);
+    c.push_back("status");
+    if (r.options.simulate) c.push_back("sim_status");
     return c;
 }
 
@@ -153,11 +206,20 @@ std::string sweep_csv(const SweepResult& r) {
         const SeriesAtPoint& s = row.series;
         os << fmt(row.f_hz) << "," << fmt(s.Omega) << "," << fmt(s.normalized.omega) << "," << fmt(s.normalized.xi) << ","
            << fmt(s.normalized.lambda) << "," << fmt(s.eta_leading) << "," << fmt(s.min_n);
-        for (int K = 2; K <= r.options.order; K += 2) os << "," << fmt(s.vbar(K));
-        os << "," << fmt(s.vbar(top) / r.robot.body_length);
-        if (r.options.simulate)
-            os << "," << fmt(row.sim.vbar) << "," << fmt(row.sim.vbar / r.robot.body_length) << "," << fmt(row.sim.max_floquet)
-               << "," << fmt(row.sim.min_n);
+        // Outside the regime: the coordinates and min n stay (they say why),
+        // the speeds are empty fields, not numbers that mean nothing.
+        const bool series_ok = row.status == PointStatus::Ok, sim_ok = row.sim_status == PointStatus::Ok;
+        for (int K = 2; K <= r.options.order; K += 2) os << "," << (series_ok ? fmt(s.vbar(K)) : "");
+        os << "," << (series_ok ? fmt(s.vbar(top) / r.robot.body_length) : "");
+        if (r.options.simulate) {
+            if (sim_ok)
+                os << "," << fmt(row.sim.vbar) << "," << fmt(row.sim.vbar / r.robot.body_length) << "," << fmt(row.sim.max_floquet)
+                   << "," << fmt(row.sim.min_n);
+            else
+                os << ",,,,";
+        }
+        os << "," << status_name(row.status);
+        if (r.options.simulate) os << "," << status_name(row.sim_status);
         os << "\n";
     }
     return os.str();

@@ -28,6 +28,19 @@ struct SweepOptions {
     bool progress = false; // progress bar on stderr (after one second)
 };
 
+// Whether a point lies inside the model's regime. Points outside are kept as
+// rows of the table with empty values (CSV), gaps and markers in the plot,
+// and counts in the summary; only a sweep with no valid point is an error.
+enum class PointStatus {
+    Ok,
+    NoContact,        // series: n_K(tau) <= 0 somewhere on the orbit (the feet leave the ground)
+    Diverging,        // series: the last correction of n, r0^K n_K, is not smaller than the
+                      // first, r0 n_1 (or vbar is not finite): beyond its radius of convergence
+    NoPeriodicOrbit,  // simulation: no periodic orbit found (loss of contact, no convergence)
+};
+// The CSV spelling: ok, n_not_positive, series_diverging, no_periodic_orbit.
+const char* status_name(PointStatus s);
+
 struct SimulatedPoint {
     double vbar = 0;          // period mean of v [m/s]
     double max_floquet = 0;   // max |Floquet multiplier|
@@ -39,6 +52,9 @@ struct SweepRow {
     SeriesAtPoint series;
     bool simulated = false;
     SimulatedPoint sim;
+    PointStatus status = PointStatus::Ok;      // of the series
+    PointStatus sim_status = PointStatus::Ok;  // of the simulation (with --simulate)
+    std::string sim_failure;                   // why, when sim_status != Ok
 };
 
 struct SweepResult {
@@ -50,10 +66,22 @@ struct SweepResult {
     // (TOMS 748); empty when not simulated or no sign change.
     std::vector<double> simulated_reversal_hz;
     double seconds = 0;
+
+    // Rows whose series (or simulation) has this status.
+    std::size_t count(PointStatus s) const;
+    std::size_t count_simulated(PointStatus s) const;
 };
 
-// Validates the range (from > 0, to > from, points >= 2, order >= 2) and the
-// normal force of every series point (min n_K > 0); UsageError otherwise.
+// Most points a sweep may ask for (each costs one engine run, ~15 ms at K = 4).
+constexpr int kMaxSweepPoints = 10000;
+
+// UsageError unless from > 0, to > from, 2 <= points <= kMaxSweepPoints, order >= 2.
+void check_sweep_options(const SweepOptions& options);
+
+// Validates the range (from > 0, to > from, 2 <= points <= kMaxSweepPoints,
+// order >= 2), the model (a forced-route model) and the robot; UsageError
+// otherwise. Points outside the model's regime get a status (PointStatus);
+// UsageError if no point at all is valid.
 SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot, const SweepOptions& options);
 
 // Periodic orbit of the dimensional model at Omega [rad/s]; thread-safe.
@@ -61,7 +89,9 @@ SimulatedPoint simulate(const Robot& robot, double Omega);
 // Omega [rad/s] in [lo, hi] where the simulated vbar changes sign (requires a sign change).
 double simulated_reversal(const Robot& robot, double Omega_lo, double Omega_hi);
 
-// CSV with one header row (units in the column names), one row per point.
+// CSV with one header row (units in the column names), one row per point;
+// the last column(s) are the status (and, with --simulate, sim_status), and a
+// row outside the model's regime has empty value fields for what is invalid.
 std::string sweep_csv(const SweepResult& result);
 std::vector<std::string> sweep_csv_columns(const SweepResult& result);
 

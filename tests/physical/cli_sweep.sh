@@ -37,10 +37,11 @@ import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 cols = ["f_Hz", "Omega_rad_per_s", "omega", "xi", "lambda", "eta_leading", "min_n_series", "vbar_order2_m_per_s",
         "vbar_order4_m_per_s", "vbar_order4_body_lengths_per_s", "vbar_sim_m_per_s", "vbar_sim_body_lengths_per_s",
-        "sim_max_floquet", "sim_min_n"]
+        "sim_max_floquet", "sim_min_n", "status", "sim_status"]
 assert list(rows[0].keys()) == cols, list(rows[0].keys())
 assert len(rows) == 9
 for r in rows:
+    assert r.pop("status") == "ok" and r.pop("sim_status") == "ok"
     v = {k: float(x) for k, x in r.items()}
     assert all(math.isfinite(x) for x in v.values())
     assert abs(v["Omega_rad_per_s"] - 2 * math.pi * v["f_Hz"]) < 1e-9 * v["Omega_rad_per_s"]
@@ -53,6 +54,49 @@ assert float(rows[0]["vbar_sim_m_per_s"]) > 0 > float(rows[-1]["vbar_sim_m_per_s
 PY
 then pass "CSV parses with the stated columns; values consistent; sign change between 30 and 110 Hz"; else fail "CSV content"; fi
 
+# The committed sweep of docs/figures (made before the status columns existed, then given
+# ",status,sim_status" / ",ok,ok" by sed): a sweep inside the model's regime keeps its CSV byte for
+# byte, plus the status columns, and its gnuplot script unchanged.
+root=$(dirname "$robots")/..
+"$bin" sweep --robot "$tb" --from 20 --to 120 --points 51 --order 6 --simulate --csv "$work/doc.csv" --plot-script "$work/doc.gp" \
+  >/dev/null 2>&1 || fail "docs sweep run"
+cmp -s "$work/doc.csv" "$root/docs/figures/sweep_toothbrush.csv" && pass "docs/figures/sweep_toothbrush.csv reproduced byte for byte (with status columns)" \
+  || fail "docs CSV differs: $(diff "$work/doc.csv" "$root/docs/figures/sweep_toothbrush.csv" | head -3 | cut -c1-200)"
+cmp -s "$work/doc.gp" "$root/docs/figures/sweep_toothbrush.gp" && pass "docs/figures/sweep_toothbrush.gp reproduced byte for byte" \
+  || fail "docs gnuplot script differs"
+
+# The edge of the model: the lab robot from 1 to 2000 Hz leaves the ground above ~50 Hz. The table
+# keeps every point: status column, empty speeds outside the regime, counts in the summary.
+"$bin" sweep --robot "$robots/lab_robot.json" --from 1 --to 2000 --points 40 --csv "$work/edge.csv" --plot-script "$work/edge.gp" \
+  >"$work/edge_sum" 2>"$work/edge_err"; rc=$?
+[ "$rc" -eq 0 ] && pass "lab robot 1..2000 Hz: exit 0" || fail "lab robot 1..2000 Hz: rc=$rc $(cat "$work/edge_err")"
+if python3 - "$work/edge.csv" "$work/edge_sum" "$work/edge.gp" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+summary = open(sys.argv[2]).read()
+script = open(sys.argv[3]).read()
+assert len(rows) == 40
+assert list(rows[0].keys())[-1] == "status"
+ok = [r for r in rows if r["status"] == "ok"]
+bad = [r for r in rows if r["status"] != "ok"]
+assert ok and bad, (len(ok), len(bad))
+assert {r["status"] for r in bad} <= {"n_not_positive", "series_diverging"}
+for r in ok:
+    assert float(r["min_n_series"]) > 0 and r["vbar_order4_m_per_s"] != ""
+for r in bad:
+    # the reason is in the row: n <= 0 on the orbit, or a diverging series
+    assert r["vbar_order2_m_per_s"] == r["vbar_order4_m_per_s"] == r["vbar_order4_body_lengths_per_s"] == ""
+    assert r["f_Hz"] != "" and r["min_n_series"] != ""
+    if r["status"] == "n_not_positive":
+        assert float(r["min_n_series"]) <= 0
+# the first point (1 Hz) is inside the regime, the last (2000 Hz) is not
+assert rows[0]["status"] == "ok" and rows[-1]["status"] != "ok"
+assert "%d of them outside the model's regime" % len(bad) in summary, summary
+assert "series outside the model" in script
+PY
+then pass "lab robot 1..2000 Hz: valid and invalid rows kept, status column, empty values, counted in the summary, marked in the plot"
+else fail "lab robot edge sweep content"; fi
+
 # Bad input.
 sed 's/"k": {[^}]*},//' "$tb" >"$work/nok.json"
 expect_error "missing k" "quantity k " sweep --robot "$work/nok.json" --from 10 --to 20
@@ -64,7 +108,9 @@ expect_error "alpha without unit" "alpha_deg" sweep --robot "$tb" --set alpha=0.
 expect_error "empty range" "empty or reversed" sweep --robot "$tb" --from 20 --to 20
 expect_error "reversed range" "empty or reversed" sweep --robot "$tb" --from 40 --to 20
 expect_error "negative frequency" "--from" sweep --robot "$tb" --from -5 --to 20
-expect_error "feet leave the ground" "normal force n" sweep --robot "$tb" --from 100 --to 300 --points 5
+expect_error "feet leave the ground at every point" "no point of the sweep lies inside the model's regime: the normal force n" \
+  sweep --robot "$tb" --from 200 --to 300 --points 5
+expect_error "tuned-route model" "cannot be used by sweep" sweep --robot "$tb" --model bristlebot --from 10 --to 20
 expect_error "unknown quantity" "unknown robot quantity 'mass'" sweep --robot "$tb" --set mass=1 --from 10 --to 20
 expect_error "no robot" "quantity" sweep --from 10 --to 20
 expect_error "bad plot extension" ".svg or .png" sweep --robot "$tb" --from 10 --to 20 --plot "$work/x.pdf"
