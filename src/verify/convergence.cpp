@@ -99,6 +99,23 @@ std::string fmt(double v, int prec = 4) {
     return buf;
 }
 
+// The pass rule of one observed order. When the errors at both ends of the
+// slope are at the integration's round-off (at most 100 times its
+// tolerance, e.g. order 0, or a series exact at this point) the slope
+// measures noise, not the series: the order is reported as exact at this
+// tolerance instead of as a failed slope.
+void judge_slope(ConvergenceReport& rep, const std::string& what, double prev_err, double err, double observed, double need,
+                 const std::string& range) {
+    const double round_off = 100 * rep.tolerance;
+    if (prev_err <= round_off && err <= round_off) {
+        rep.exact.push_back(what + ": errors " + fmt(prev_err, 3) + ", " + fmt(err, 3) + " (" + range +
+                            ") at round-off: exact at this tolerance");
+        return;
+    }
+    if (!(observed >= need))
+        rep.failures.push_back(what + ": observed order " + fmt(observed) + " < " + fmt(need) + " (" + range + ")");
+}
+
 const GiNaC::realsymbol& symbol(const Model& m, const std::string& name) {
     const GiNaC::realsymbol* s = m.parameter_symbol(name);
     if (!s) throw UsageError("model '" + m.name + "' has no parameter '" + name + "' (verify needs the bristle-bot model)");
@@ -219,10 +236,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 row.order_theta = slope(prev.err_theta, row.err_theta, prev.eta, eta);
                 row.order_w = slope(prev.err_w, row.err_w, prev.eta, eta);
                 const std::string range = "eta " + fmt(prev.eta) + " -> " + fmt(eta);
-                if (!(row.order_theta >= need))
-                    rep.failures.push_back("n-given theta: observed order " + fmt(row.order_theta) + " < " + fmt(need) + " (" + range + ")");
-                if (!(row.order_w >= need))
-                    rep.failures.push_back("n-given w: observed order " + fmt(row.order_w) + " < " + fmt(need) + " (" + range + ")");
+                judge_slope(rep, "n-given theta", prev.err_theta, row.err_theta, row.order_theta, need, range);
+                judge_slope(rep, "n-given w", prev.err_w, row.err_w, row.order_w, need, range);
             }
             floquet_check(row.floquet, "n-given orbit at eta=" + fmt(eta));
             rep.ngiven.push_back(row);
@@ -260,9 +275,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             if (i > 0) {
                 const auto& prev = rep.forced.back();
                 row.order = slope(prev.err, row.err, prev.eta, eta);
-                if (!(row.order >= need))
-                    rep.failures.push_back("forced mean(w): observed order " + fmt(row.order) + " < " + fmt(need) + " (eta " +
-                                           fmt(prev.eta) + " -> " + fmt(eta) + ")");
+                judge_slope(rep, "forced mean(w)", prev.err, row.err, row.order, need, "eta " + fmt(prev.eta) + " -> " + fmt(eta));
             }
             floquet_check(row.floquet, "forced orbit at eta=" + fmt(eta));
             rep.forced.push_back(row);
@@ -355,10 +368,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             if (i > 0) {
                 const auto& prev = rep.reversal.back();
                 row.order = slope(prev.err, row.err, prev.eta, eta);
-                if (!(row.order >= rep.reversal_predicted - opt.slack))
-                    rep.failures.push_back("reversal omega: observed order " + fmt(row.order) + " < " +
-                                           fmt(rep.reversal_predicted - opt.slack) + " (eta " + fmt(prev.eta) + " -> " +
-                                           fmt(eta) + ")");
+                judge_slope(rep, "reversal omega", prev.err, row.err, row.order, rep.reversal_predicted - opt.slack,
+                            "eta " + fmt(prev.eta) + " -> " + fmt(eta));
             }
             if (eta <= 0.05 && !(row.err < 0.1 * row.leading_correction))
                 rep.failures.push_back("reversal omega at eta=" + fmt(eta) + ": error " + fmt(row.err) +
@@ -434,6 +445,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
     }
     j["max_floquet"] = r.max_floquet;
     j["ok"] = r.ok();
+    if (!r.exact.empty()) j["exact_at_tolerance"] = r.exact;
     j["failures"] = r.failures;
     return j;
 }
@@ -490,6 +502,7 @@ std::string format_tables(const ConvergenceReport& r) {
         }
     }
     os << "\nmax |Floquet multiplier| over all orbits: " << fmt(r.max_floquet, 6) << "\n";
+    for (const auto& e : r.exact) os << "exact      " << e << "\n";
     if (r.ok()) {
         os << "verify     passed\n";
     } else {

@@ -99,6 +99,7 @@ struct ConvergenceReport {
 
     double max_floquet = 0;
     std::vector<std::string> failures;  // empty <=> ok
+    std::vector<std::string> exact;     // slopes not judged: errors at round-off (judge_slope)
     bool ok() const { return failures.empty(); }
 };
 
