@@ -12,6 +12,29 @@ using json = nlohmann::ordered_json;
 std::string exact_string(const ex& e) { return canonical_string(e); }
 
 namespace {
+// factor() returns its irreducible factors in whatever collected form its
+// algorithm produced (e.g. (16*t^4+24*t^2+9)*lambda^2+... against the same
+// polynomial expanded): each is expanded, so equal factors print equally.
+ex with_expanded_factors(const ex& f) {
+    if (is_a<mul>(f)) {
+        ex product = 1;
+        for (const ex& x : f) product *= with_expanded_factors(x);
+        return product;
+    }
+    if (is_a<power>(f)) return pow(expand(f.op(0)), f.op(1));
+    return expand(f);
+}
+}  // namespace
+
+ex canonical_quotient(const ex& e) {
+    if (!e.info(info_flags::rational_function)) return e;
+    const ex nd = numer_denom(normal(e));
+    const ex den = expand(nd.op(1));
+    if (is_a<numeric>(den)) return expand(nd.op(0)) / den;
+    return expand(nd.op(0)) / with_expanded_factors(factor(den));
+}
+
+namespace {
 
 json series_json(const Derivation& d, const std::vector<HarmonicList>& orders) {
     json list = json::array();
@@ -81,7 +104,9 @@ json to_json(const Derivation& d) {
     for (const auto& name : d.series_names) series[name] = series_json(d, d.series.at(name));
     j["series"] = series;
     j["mean_velocity"] = exact_list(d, d.mean_velocity, numeric_point);
-    j["omega_inv"] = exact_list(d, d.omega_inv, numeric_point);
+    std::vector<ex> omega_inv;
+    for (const ex& x : d.omega_inv) omega_inv.push_back(canonical_quotient(x));
+    j["omega_inv"] = exact_list(d, omega_inv, numeric_point);
     // A model with a forcing output (the tuned route) also gives the force
     // amplitude r0 as a series in its small parameter and the reversion;
     // on the forced route r0 is the small parameter itself.
