@@ -1,5 +1,6 @@
 #include "series/rings.h"
 
+#include "base/errors.h"
 #include "series/scoped_digits.h"
 
 #include <algorithm>
@@ -16,6 +17,11 @@ namespace {
 // decimal digits when it is not exact (see scoped_digits.h).
 numeric numeric_value(const ex& e, const exmap& values, bool exact, long digits = ScopedDigits::for_double) {
     const ScopedDigits precision(digits);
+    // A denominator that vanishes at the point is reported before the
+    // substitution: GiNaC's power::eval throws "division by zero" from inside
+    // subs() and leaks the half-built expression (LeakSanitizer).
+    const ex den = numer_denom(e).op(1).subs(values);
+    if (den.is_zero()) throw ModelError("a constant of the model has a vanishing denominator at this parameter point");
     ex v = e.subs(values);
     if (exact) v = normal(v);
     if (!exact || !is_a<numeric>(v)) v = v.evalf();

@@ -144,7 +144,13 @@ SparsePolynomial SparsePolynomial::times(const cln::cl_N& s) const {
     return r;
 }
 
-SparsePolynomial operator-(const SparsePolynomial& a) { return a.times(-1); }
+SparsePolynomial operator-(const SparsePolynomial& a) {
+    // -c, not c * cl_N(-1): CLN's inline constructor from a negative int
+    // left-shifts a negative value (undefined behaviour, UBSan shift-base).
+    SparsePolynomial r;
+    map_coefficients(a.terms_, [](const cln::cl_N& c) { return cln::cl_N(-c); }, r.terms_);
+    return r;
+}
 
 bool SparsePolynomial::divide(const SparsePolynomial& a, const SparsePolynomial& b, SparsePolynomial& q) {
     if (b.is_zero()) return false;
