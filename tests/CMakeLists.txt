@@ -13,6 +13,9 @@ foreach(case residual_point_a residual_point_b exact_values rings_agree parity r
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
+add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
+                                  ${PROJECT_SOURCE_DIR}/derivations/robots)
+set_tests_properties(cli.output_files PROPERTIES TIMEOUT 120)
 
 # `cmake --build build --target benchmark` runs the engine benchmark (tests/bench).
 add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
@@ -29,6 +32,7 @@ add_subdirectory(emit)
 add_subdirectory(verify)
 add_subdirectory(radius)
 add_subdirectory(physical)
+add_subdirectory(reliability)
 
 add_executable(check_forced check/check_forced.cpp)
 target_link_libraries(check_forced PRIVATE bristlebot_engine)

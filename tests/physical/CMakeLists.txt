@@ -9,4 +9,4 @@ foreach(case mapping speed_toothbrush speed_lab reversal_toothbrush reversal_lab
 endforeach()
 add_test(NAME physical.cli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:bristlebot>
                                          ${PROJECT_SOURCE_DIR}/derivations/robots)
-set_tests_properties(physical.cli_sweep PROPERTIES TIMEOUT 60)
+set_tests_properties(physical.cli_sweep PROPERTIES TIMEOUT 300)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer
+# (build-asan, -O1 -g). UBSan aborts on the first finding
+# (-fno-sanitize-recover=undefined); shift-base is off because CLN's inline
+# headers left-shift negative fixnums (cl_combine in cln/object.h) in every
+# translation unit that builds a small negative number, which is CLN's code,
+# not ours. LeakSanitizer runs with .ci/lsan.supp (third-party start-up
+# allocations only). Prints the build and the test time.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitize=shift-base -fno-omit-frame-pointer -O1 -g"
+start=$(date +%s)
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+cmake --build build-asan -j"$(nproc)"
+built=$(date +%s)
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=99:detect_stack_use_after_return=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0"
+# The sanitizer runtime is ~2-5x slower: every ctest TIMEOUT is scaled (ctest --timeout is
+# only a default, so the per-test properties are scaled by CTEST_TEST_TIMEOUT_SCALE... not
+# available in CMake < 3.27; tests carry generous TIMEOUTs instead, see tests/*/CMakeLists.txt).
+(cd build-asan && ctest --output-on-failure -j"$(nproc)" --timeout 1500)
+done_=$(date +%s)
+echo "sanitizer build: $((built - start)) s, sanitizer ctest: $((done_ - built)) s"

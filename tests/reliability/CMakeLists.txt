@@ -1,0 +1,13 @@
+# The bad-input corpus (corpus.tsv, run by run_corpus.sh): every case one
+# error line with its exit status; and the determinism of the symbolic
+# order-6 derivation with the reversal (ten runs, byte-identical JSON).
+add_test(NAME reliability.corpus
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots
+                 ${CMAKE_CURRENT_SOURCE_DIR}/corpus.tsv)
+set_tests_properties(reliability.corpus PROPERTIES TIMEOUT 600)
+add_test(NAME reliability.determinism_order6
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:bristlebot> 10)
+set_tests_properties(reliability.determinism_order6 PROPERTIES TIMEOUT 900)
+add_test(NAME reliability.edge_behaviour
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/edge_behaviour.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots)
+set_tests_properties(reliability.edge_behaviour PROPERTIES TIMEOUT 600)
