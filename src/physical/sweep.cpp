@@ -148,12 +148,14 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
     const auto report = [&](std::size_t series_done) { bar.update(series_done + done.load()); };
     try {
         // This thread: every GiNaC computation.
+        // The reversal first: a robot the series cannot describe at all (r0 far too
+        // large) is refused before the points are computed.
+        result.reversal = predict_reversal(forced_model, robot);
         for (std::size_t i = 0; i < n && !stop; ++i) {
             result.rows[i].series = series_at(forced_model, robot, 2 * M_PI * result.rows[i].f_hz, options.order);
             result.rows[i].status = series_status(result.rows[i].series, options.order);
             report(i + 1);
         }
-        if (!stop) result.reversal = predict_reversal(forced_model, robot);
         report(n + 1);
     } catch (...) {
         stop = true;

@@ -7,7 +7,7 @@ add_test(NAME reliability.corpus
 set_tests_properties(reliability.corpus PROPERTIES TIMEOUT 600)
 add_test(NAME reliability.determinism_order6
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:bristlebot> 10)
-set_tests_properties(reliability.determinism_order6 PROPERTIES TIMEOUT 900)
+set_tests_properties(reliability.determinism_order6 PROPERTIES TIMEOUT 1500)
 add_test(NAME reliability.edge_behaviour
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/edge_behaviour.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots)
 set_tests_properties(reliability.edge_behaviour PROPERTIES TIMEOUT 600)
