@@ -19,9 +19,9 @@ built=$(date +%s)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=99:detect_stack_use_after_return=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0"
-# The sanitizer runtime is ~2-5x slower: every ctest TIMEOUT is scaled (ctest --timeout is
-# only a default, so the per-test properties are scaled by CTEST_TEST_TIMEOUT_SCALE... not
-# available in CMake < 3.27; tests carry generous TIMEOUTs instead, see tests/*/CMakeLists.txt).
+# The sanitizers make a run ~2-5x slower. ctest --timeout only applies to tests without a
+# TIMEOUT property (CMake 3.25 cannot scale the properties); a test too slow under ASan gets a
+# longer TIMEOUT in its CMakeLists.txt, never a skip.
 (cd build-asan && ctest --output-on-failure -j"$(nproc)" --timeout 1500)
 done_=$(date +%s)
 echo "sanitizer build: $((built - start)) s, sanitizer ctest: $((done_ - built)) s"
