@@ -10,15 +10,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitize=shift-base -fno-omit-frame-pointer -O1 -g"
+# Set before the build: the build runs bristlebot itself (tests/emit generates C++ with it).
+# fast_unwind_on_malloc=0: libcln has no frame pointers, so the fast unwinder stops inside it and
+# the start-up leak's stack would not show cl_prin_globals_init_helper for the suppression to match.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:fast_unwind_on_malloc=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0"
 start=$(date +%s)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$(nproc)"
 built=$(date +%s)
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:exitcode=99:detect_stack_use_after_return=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0"
 # The sanitizers make a run ~2-5x slower. ctest --timeout only applies to tests without a
 # TIMEOUT property (CMake 3.25 cannot scale the properties); a test too slow under ASan gets a
 # longer TIMEOUT in its CMakeLists.txt, never a skip.
