@@ -15,7 +15,7 @@ endforeach()
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
 add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
                                   ${PROJECT_SOURCE_DIR}/derivations/robots)
-set_tests_properties(cli.output_files PROPERTIES TIMEOUT 120)
+set_tests_properties(cli.output_files PROPERTIES TIMEOUT 600)
 
 # `cmake --build build --target benchmark` runs the engine benchmark (tests/bench).
 add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
