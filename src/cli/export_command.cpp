@@ -23,6 +23,7 @@ struct ExportOptions {
     std::string basename;
     std::string sympy, mathematica, matlab;  // formulas for other systems
     bool force = false;
+    bool yes = false;
 };
 
 }  // namespace
@@ -40,6 +41,7 @@ Runner add_export_command(CLI::App& app) {
     app.add_option("--mathematica", o->mathematica, "Write Wolfram Language definitions to FILE.wl ('-' for stdout)");
     app.add_option("--matlab", o->matlab, "Write vectorized MATLAB/Octave functions (<model>_order<K>_*.m) into directory DIR");
     app.add_flag("--force", o->force, "Overwrite existing files");
+    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         if (!o->format.empty() && o->format != "latex" && o->format != "cpp")
             throw UsageError("unknown export format '" + o->format + "' (expected latex or cpp)");
@@ -54,6 +56,11 @@ Runner add_export_command(CLI::App& app) {
         const app::ModelAnnotations annotations = app::annotations(*model);
         // The default stem is named after the model, like the namespace.
         const std::string stem = o->basename.empty() ? cpp_default_basename(*model, order) : o->basename;
+        // A file stem, not a path: the files stay inside the --cpp directory.
+        if (stem.empty() || stem[0] == '.' || stem.size() > 100 ||
+            stem.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") != std::string::npos)
+            throw UsageError("--basename must be a file stem of letters, digits, '_', '-' and '.' (not starting with '.'; got '" +
+                             excerpt(stem) + "')");
         // An output directory (--cpp, --matlab), created if missing.
         const auto output_directory = [](const std::string& option, const std::string& path) {
             const fs::path dir(path);
@@ -70,44 +77,49 @@ Runner add_export_command(CLI::App& app) {
             const fs::path dir = output_directory("--cpp", o->cpp);
             header = dir / (stem + ".h");
             source = dir / (stem + ".cpp");
-            for (const auto& p : {header, source}) check_output_path(p.string(), o->force);
         }
-        if (!o->latex.empty()) check_output_path(o->latex, o->force);
-        // --- formulas for other systems: output paths ---
+        std::vector<NamedOutput> outputs{{"--cpp (header)", header.string()},
+                                         {"--cpp (source)", source.string()},
+                                         {"--latex", o->latex},
+                                         {"--sympy", o->sympy},
+                                         {"--mathematica", o->mathematica}};
         std::vector<fs::path> matlab_files;
         if (!o->matlab.empty()) {
             const fs::path dir = output_directory("--matlab", o->matlab);
             for (const auto& name : matlab_file_names(*model, order)) matlab_files.push_back(dir / name);
-            for (const auto& p : matlab_files) check_output_path(p.string(), o->force);
+            for (const auto& p : matlab_files) outputs.push_back({"--matlab", p.string()});
         }
-        if (!o->sympy.empty()) check_output_path(o->sympy, o->force);
-        if (!o->mathematica.empty()) check_output_path(o->mathematica, o->force);
+        check_output_paths(outputs, o->force);
         DerivationOptions opts;
         opts.order = order;
-        const ParameterPoint point = ParameterPoint::parse(o->at, *model);
+        const ParameterPoint point = ParameterPoint::parse(o->at.empty() ? model->example_point() : o->at, *model);
+        check_cost("export --order " + std::to_string(order) + (point.all_numeric() ? "" : " with symbolic parameters"),
+                   estimated_derive_seconds(opts, point.all_numeric()), o->yes);
+        OrderProgress progress;
+        progress.attach(opts);
         const Derivation d = derive(model, point, opts);
         if (!o->cpp.empty()) {
             const CppCode code = cpp_code(d, stem);
-            write_output(header.string(), code.header, o->force);
-            write_output(source.string(), code.source, o->force);
+            write_output_file(header.string(), code.header, o->force);
+            write_output_file(source.string(), code.source, o->force);
             std::cerr << "wrote " << header.string() << " and " << source.string() << "\n";
         }
         if (!o->latex.empty()) {
-            write_output(o->latex, latex_document(d, annotations.latex), o->force);
+            write_output_file(o->latex, latex_document(d, annotations.latex), o->force);
             if (o->latex != "-") std::cerr << "wrote " << o->latex << "\n";
         }
         // --- formulas for other systems ---
         if (!o->sympy.empty()) {
-            write_output(o->sympy, sympy_export(d), o->force);
+            write_output_file(o->sympy, sympy_export(d), o->force);
             if (o->sympy != "-") std::cerr << "wrote " << o->sympy << "\n";
         }
         if (!o->mathematica.empty()) {
-            write_output(o->mathematica, mathematica_export(d), o->force);
+            write_output_file(o->mathematica, mathematica_export(d), o->force);
             if (o->mathematica != "-") std::cerr << "wrote " << o->mathematica << "\n";
         }
         if (!o->matlab.empty()) {
             const auto files = matlab_export(d);
-            for (std::size_t i = 0; i < files.size(); ++i) write_output(matlab_files[i].string(), files[i].second, o->force);
+            for (std::size_t i = 0; i < files.size(); ++i) write_output_file(matlab_files[i].string(), files[i].second, o->force);
             std::cerr << "wrote " << files.size() << " MATLAB files into " << o->matlab << "\n";
         }
         return 0;

@@ -121,15 +121,18 @@ Runner add_verify_command(CLI::App& app) {
         // The paper's bristle-bot also gets its hand-written systems (an
         // independent check of the model file, the forced system, the reversal).
         const bool paper = model->name() == "bristlebot";
-        if (o->at.empty() && !paper && !model->parameters().empty())
-            throw UsageError("verify needs --at NAME=VALUE,... giving every parameter of model '" + model->name() + "'");
+        // Without --at: the bristle-bot's default point, else the model's `example` point.
+        const std::string at = !o->at.empty() ? o->at : paper ? std::string(kDefaultPoint) : model->example_point();
+        if (at.empty() && !model->parameters().empty())
+            throw UsageError("verify needs --at NAME=VALUE,... giving every parameter of model '" + model->name() +
+                             "' (it declares no example point)");
         if (!o->plot.empty() && !paper) throw UsageError("--plot is available for the bristle-bot model only");
-        const ParameterPoint point = ParameterPoint::parse(o->at.empty() && paper ? kDefaultPoint : o->at, *model);
+        const ParameterPoint point = ParameterPoint::parse(at, *model);
         if (!point.all_numeric() && !(model->parameters().empty() && model->angles().empty()))
             throw UsageError("verify needs a numeric value for every parameter (--at)");
-        if (!o->json.empty()) check_output_path(o->json, o->force);
         if (!o->plot.empty()) physical::check_plot_path(o->plot, o->force);
-        std::ostream& tables = o->json == "-" ? std::cerr : std::cout;
+        check_output_paths({{"--json", o->json}, {"--plot", o->plot}}, o->force);
+        std::string tables_text;
         nlohmann::ordered_json json;
         bool ok = true;
         if (paper) {
@@ -140,7 +143,7 @@ Runner add_verify_command(CLI::App& app) {
             const verify::ConvergenceReport report = verify::run_convergence(model, point, opts);
             if (!o->plot.empty()) physical::render_gnuplot(convergence_plot_script(report), o->plot, o->force);
             json = verify::to_json(report);
-            tables << verify::format_tables(report) << "\n";
+            tables_text += verify::format_tables(report) + "\n";
             ok = report.ok();
         }
         verify::ModelConvergenceOptions mopts;
@@ -152,8 +155,11 @@ Runner add_verify_command(CLI::App& app) {
         else
             json = verify::to_json(mreport);
         ok = ok && mreport.ok();
-        if (!o->json.empty()) write_output(o->json, json.dump(1) + "\n", o->force);
-        tables << verify::format_tables(mreport);
+        if (!o->json.empty()) write_output_file(o->json, json.dump(1) + "\n", o->force);
+        tables_text += verify::format_tables(mreport);
+        // With --json - the document owns stdout and the tables go to stderr.
+        if (o->json == "-") std::cerr << tables_text;
+        else write_stdout(tables_text);
         return ok ? 0 : 1;
     };
 }

@@ -114,11 +114,20 @@ void collect_operators(const PerturbationEngine<Ring>& engine, Derivation& d) {
     }
 }
 
+// solve_to(K) one order at a time, reporting each.
+template <class Engine>
+void solve_reporting(Engine& engine, int K, const char* stage, const DerivationOptions& options) {
+    for (int j = 0; j <= K; ++j) {
+        engine.solve_to(static_cast<std::size_t>(j));
+        if (options.progress) options.progress(stage, j, K);
+    }
+}
+
 template <class Ring>
-void run(const Ring& ring, Derivation& d) {
+void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
     ExpressionGraph graph(*d.model);
     PerturbationEngine<Ring> engine(graph, ring);
-    engine.solve_to(static_cast<std::size_t>(d.order));
+    solve_reporting(engine, d.order, "series", options);
     collect_series(engine, d);
     collect_forcing(engine, d);
     collect_operators(engine, d);
@@ -145,7 +154,7 @@ exmap reversal_values(const Derivation& d, const Model& m, const symbol& p, cons
 // the symbolic run's own mean velocities (p and x free), or a symbolic run
 // in which p is free.
 std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const Model& m, const symbol& p,
-                                                     const realsymbol& x) {
+                                                     const realsymbol& x, const DerivationOptions& options) {
     const exmap values = reversal_values(d, m, p, x);
     const bool reuse = d.ring == "symbolic" && !d.point.substitutions().count(p) && !d.point.substitutions().count(x);
     std::vector<std::pair<ex, ex>> out;
@@ -159,7 +168,7 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
     SymbolicRing ring(values);
     ExpressionGraph graph(m);
     PerturbationEngine<SymbolicRing> engine(graph, ring);
-    engine.solve_to(static_cast<std::size_t>(d.order));
+    solve_reporting(engine, d.order, "reversal", options);
     const int v = m.function_index(*m.velocity());
     for (int j = 0; j <= d.order; ++j) {
         const RationalFunction mean =
@@ -254,25 +263,25 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
         case RingKind::Exact:
             d.ring = "exact";
             try {
-                run(ExactRing(values), d);
+                run(ExactRing(values), d, options);
             } catch (const NotRationalAtPoint&) {
                 d = Derivation{model, point, options.order};
                 d.ring = "symbolic";
-                run(SymbolicRing(values), d);
+                run(SymbolicRing(values), d, options);
             }
             break;
         case RingKind::Symbolic:
         case RingKind::Automatic:
             d.ring = "symbolic";
-            run(SymbolicRing(values), d);
+            run(SymbolicRing(values), d, options);
             break;
         case RingKind::Double:
             d.ring = "complex<double>";
-            run(ComplexDoubleRing(point.numeric_substitutions()), d);
+            run(ComplexDoubleRing(point.numeric_substitutions()), d, options);
             break;
         case RingKind::Float:
             d.ring = "cln-float(" + std::to_string(options.digits) + ")";
-            run(FloatRing(point.numeric_substitutions(), options.digits), d);
+            run(FloatRing(point.numeric_substitutions(), options.digits), d, options);
             break;
     }
     if (options.reversal && model->reversal() && model->velocity() && kind != RingKind::Double && kind != RingKind::Float) {
@@ -289,7 +298,7 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
                 } catch (const NotRationalAtPoint&) {
                 }
             }
-            if (!done) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x), *p, r.at);
+            if (!done) d.omega_inv = reversal_series(velocity_for_reversal(d, *model, *p, *x, options), *p, r.at);
         }
     }
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,5 +1,6 @@
 #include "series/rings.h"
 
+#include "base/errors.h"
 #include "series/polynomial.h"
 #include "series/scoped_digits.h"
 
