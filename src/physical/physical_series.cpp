@@ -123,11 +123,11 @@ void check_forced_model(const Model& m) {
     // (lambda, omega, tan_alpha, c). The tuned route (series in eta, with a
     // forcing output) runs too, but gives a different expansion at the same
     // numbers: refuse it rather than print its values as the robot's.
-    const bool forced = m.small.get_name() == "r0" && !m.forcing && m.velocity && m.function("n") && m.function("n")->unknown &&
+    const bool forced = m.small().get_name() == "r0" && !m.forcing() && m.velocity() && m.function("n") && m.function("n")->unknown &&
                         m.parameter_symbol("lambda") && m.parameter_symbol("omega") && m.parameter_symbol("c") &&
                         m.parameter_symbol("tan_alpha");
     if (!forced)
-        throw UsageError("model '" + m.name + "' cannot be used by sweep: it needs the forced route (small parameter r0, " +
+        throw UsageError("model '" + m.name() + "' cannot be used by sweep: it needs the forced route (small parameter r0, " +
                          "f = omega^2 r0 sin(tau) given, n unknown), e.g. --model bristlebot_forced");
 }
 

@@ -74,7 +74,10 @@ MODEL
 expect_error "singular at the zero-order state" "model 'singular': the equations cannot be solved for x'' at the zero-order state" \
     verify --model "$work/singular.model" --order 2
 expect_error "algebraic relation" "equation 2 involves none of x', y" verify --model "$work/algebraic.model" --order 2
-expect_error "missing --at" "verify needs --at NAME=VALUE" verify --model duffing --order 2
+# Without --at a model's `example` point is used; a model without one needs --at.
+"$bin" verify --model duffing --order 2 >/dev/null 2>&1 || { echo "FAIL verify --model duffing without --at (its example point)"; failures=$((failures + 1)); }
+sed '/^example/d' "$(dirname "$0")/../../derivations/duffing.model" > "$work/noexample.model"
+expect_error "missing --at" "verify needs --at NAME=VALUE" verify --model "$work/noexample.model" --order 2
 expect_error "symbolic parameter" "numeric value for every parameter" verify --model duffing --order 2 --at mu=1/2
 expect_error "--plot on another model" "--plot is available for the bristle-bot model only" \
     verify --model duffing --order 2 --at mu=1/2,kappa=2,nu=1 --plot "$work/p.svg"

@@ -263,7 +263,7 @@ TEST_CASE("unintegrable_models") {
     CHECK(system_error(head + "equation x*x'' + a*x - eta*cos(tau)\nequation y' + y\n") ==
           "model 'm': the equations cannot be solved for x'', y' at the zero-order state (their coefficient matrix is singular there)");
     CHECK(system_error(head + "equation x' + a*x - eta*cos(tau)\n") ==
-          "model 'm': the unknown y appears in no equation");
+          "test.model: 1 equation for 2 unknown functions (the model needs one equation per unknown)");
     CHECK(system_error("model m \"m\"\nsmall eta\nunknown x = 0\nunknown y = 0\nequation x - eta*cos(tau)\nequation y - x\n") ==
           "model 'm': no unknown is differentiated; there is no ODE to integrate");
 }
