@@ -16,6 +16,7 @@ find_package(CLI11 REQUIRED)
 # The engine: model, series algebra, harmonic solve, derivation.
 add_library(bristlebot_engine STATIC
   src/model/model.cpp
+  src/model/model_library.cpp
   src/model/parameter_point.cpp
   src/series/denominator_basis.cpp
   src/series/rational_function.cpp

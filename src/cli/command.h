@@ -5,6 +5,7 @@
 
 #include "emit/output_file.h"
 #include "engine/derivation.h"
+#include "model/model_library.h"
 
 #include <CLI/CLI.hpp>
 
@@ -22,8 +23,8 @@ Runner add_verify_command(CLI::App& app);
 Runner add_radius_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 
-// Shared helpers.
-std::shared_ptr<const Model> load_model(const std::string& path_or_name);
+// Shared helpers. Models are looked up by name or path in src/model/model_library.h.
+using bristlebot::load_model;
 int parse_order(const std::string& text);
 // Writes text to path atomically (temporary file + rename); "-" is stdout.
 void write_output(const std::string& path, const std::string& text, bool force);
