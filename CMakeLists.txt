@@ -6,6 +6,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+option(BRISTLEBOT_BUILD_PYTHON "Build the Python module (python/, needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(BRISTLEBOT_BUILD_PYTHON)
+  # The static libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac cln)
@@ -73,3 +78,6 @@ install(DIRECTORY derivations/robots DESTINATION share/bristlebot/derivations)
 
 enable_testing()
 add_subdirectory(tests)
+if(BRISTLEBOT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

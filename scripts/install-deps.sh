@@ -8,4 +8,5 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake pkg-config python3 \
   libginac-dev libcln-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev \
-  texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils gnuplot-nox >/dev/null
+  texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils gnuplot-nox \
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-sympy python3-matplotlib >/dev/null

@@ -1,0 +1,97 @@
+#include "adapters.h"
+
+#include "base/errors.h"
+#include "emit/json_writer.h"
+#include "model/model_library.h"
+#include "physical/robot_file.h"
+#include "physical/sweep.h"
+#include "verify/convergence.h"
+
+#include <filesystem>
+
+namespace bristlebot::python {
+
+namespace fs = std::filesystem;
+
+std::string derivation_document(const DeriveRequest& request) {
+    auto model = load_model(request.model);
+    DerivationOptions opts;
+    opts.order = request.order;
+    opts.reversal = request.reversal;
+    const ParameterPoint point = ParameterPoint::parse(request.at, *model);
+    if (request.numeric) {
+        if (!point.all_numeric()) throw UsageError("numeric=True needs a value for every parameter (at=...)");
+        opts.ring = request.digits > 0 ? RingKind::Float : RingKind::Double;
+        opts.digits = request.digits;
+    } else if (request.digits > 0) {
+        throw UsageError("digits needs numeric=True");
+    }
+    return to_json(derive(model, point, opts)).dump(1) + "\n";
+}
+
+std::string verify_document(const VerifyRequest& request) {
+    auto model = load_model(request.model);
+    verify::ConvergenceOptions opts;
+    opts.order = request.order;
+    if (!request.etas.empty()) opts.etas = request.etas;
+    opts.reversal = request.reversal;
+    const ParameterPoint point = ParameterPoint::parse(request.at, *model);
+    if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (at=...)");
+    return verify::to_json(verify::run_convergence(model, point, opts)).dump(1) + "\n";
+}
+
+namespace {
+
+// A robot given by path (contains '/' or ends in .json) or by the name of
+// one of the example robots, DIR/robots/NAME.json in the model library.
+std::string robot_file(const std::string& path_or_name) {
+    const bool is_path = path_or_name.find('/') != std::string::npos ||
+                         (path_or_name.size() > 5 && path_or_name.substr(path_or_name.size() - 5) == ".json");
+    if (is_path) return path_or_name;
+    for (const auto& d : derivations_dirs()) {
+        const fs::path candidate = d / "robots" / (path_or_name + ".json");
+        if (fs::is_regular_file(candidate)) return candidate.string();
+    }
+    throw UsageError("robot '" + path_or_name + "' not found (a path or a name under derivations/robots/)");
+}
+
+}  // namespace
+
+SweepTable sweep_table(const SweepRequest& request) {
+    physical::Robot robot;
+    if (!request.robot.empty()) robot = physical::read_robot_file(robot_file(request.robot));
+    else robot.name = "set=...";
+    if (!request.set.empty()) physical::apply_overrides(robot, request.set);
+    physical::validate(robot);
+    physical::SweepOptions opt;
+    opt.from_hz = request.from_hz;
+    opt.to_hz = request.to_hz;
+    opt.points = request.points;
+    opt.order = request.order;
+    opt.simulate = request.simulate;
+    opt.threads = request.threads;
+    const physical::SweepResult r = physical::run_sweep(load_model(request.model), robot, opt);
+
+    // The columns of physical::sweep_csv, in its order.
+    SweepTable t;
+    t.robot_name = r.robot.name;
+    t.columns = physical::sweep_csv_columns(r);
+    const int top = r.options.order - r.options.order % 2;
+    for (const physical::SweepRow& row : r.rows) {
+        const physical::SeriesAtPoint& s = row.series;
+        std::vector<double> v = {row.f_hz, s.Omega, s.normalized.omega, s.normalized.xi, s.normalized.lambda, s.eta_leading, s.min_n};
+        for (int K = 2; K <= r.options.order; K += 2) v.push_back(s.vbar(K));
+        v.push_back(s.vbar(top) / r.robot.body_length);
+        if (r.options.simulate)
+            for (double x : {row.sim.vbar, row.sim.vbar / r.robot.body_length, row.sim.max_floquet, row.sim.min_n}) v.push_back(x);
+        if (v.size() != t.columns.size()) throw InternalError("sweep table: columns and values disagree");
+        for (std::size_t c = 0; c < v.size(); ++c) t.values[t.columns[c]].push_back(v[c]);
+    }
+    const auto& rv = r.reversal;
+    t.reversal = {{"Omega_leading", rv.Omega_leading}, {"Omega_2", rv.Omega_2}, {"Omega_4", rv.Omega_4},
+                  {"delta2", rv.delta2}, {"delta4", rv.delta4}, {"r0", rv.r0}, {"eps", rv.eps}};
+    t.simulated_reversal_hz = r.simulated_reversal_hz;
+    return t;
+}
+
+}  // namespace bristlebot::python
