@@ -99,3 +99,32 @@ def test_threads_are_serialized():
     for t in threads:
         t.join()
     assert not errors and results == [expected] * 4
+
+
+def test_gil_is_released_during_a_derivation():
+    # While the engine runs in one thread, the interpreter keeps running the
+    # others: the main thread's ticks go on during the call, with gaps much
+    # shorter than the call (holding the GIL would make one gap of its length).
+    import time
+
+    done = threading.Event()
+    span = []
+
+    def work():
+        t0 = time.monotonic()
+        bristlebot.derive(order=30, at="xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", numeric=True, digits=30, reversal=False)
+        span.extend([t0, time.monotonic()])
+        done.set()
+
+    thread = threading.Thread(target=work)
+    thread.start()
+    ticks = []
+    while not done.is_set():
+        ticks.append(time.monotonic())
+        time.sleep(0.005)
+    thread.join()
+    t0, t1 = span
+    inside = [t for t in ticks if t0 <= t <= t1]
+    gaps = [b - a for a, b in zip([t0] + inside, inside + [t1])]
+    assert len(inside) >= 5, (t1 - t0, len(inside))
+    assert max(gaps) < 0.5 * (t1 - t0), (t1 - t0, max(gaps))
