@@ -7,6 +7,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+option(BRISTLEBOT_BUILD_PYTHON "Build the Python module (python/, needs pybind11-dev, python3-dev, python3-numpy)" ON)
+if(BRISTLEBOT_BUILD_PYTHON)
+  # The static libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 option(BRISTLEBOT_BUILD_TESTS "Build the tests (tests/) and the benchmark target" ON)
 option(BRISTLEBOT_WARNINGS_AS_ERRORS "Turn compiler warnings into errors (CI sets this)" OFF)
@@ -40,6 +45,10 @@ add_custom_target(layering ALL
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
   COMMENT "Checking that every #include of src/ points down the pipeline"
   VERBATIM)
+
+if(BRISTLEBOT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model derivations/modulated_pole.model
               derivations/duffing.model derivations/shaken_floor.model derivations/bristlebot_transverse.model

@@ -16,8 +16,13 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitiz
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:fast_unwind_on_malloc=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0"
+# The consumer-project test (tests/install) builds examples/cpp against the
+# installed, instrumented libraries: it needs the same flags.
+export CXXFLAGS="-fsanitize=address,undefined" LDFLAGS="-fsanitize=address,undefined"
 start=$(date +%s)
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# No Python module here: an instrumented extension cannot be loaded into Debian's
+# uninstrumented python3 (the Release suite runs the python.* cases).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRISTLEBOT_BUILD_PYTHON=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$(nproc)"
