@@ -40,6 +40,9 @@ target_compile_options(bristlebot_warnings INTERFACE -Wall -Wextra -Wpedantic -W
 # One static library per pipeline stage, each linking only the stages below
 # it (src/<stage>/CMakeLists.txt); cmake/check_layers.cmake checks the same
 # rule on the #includes at every build.
+if(BRISTLEBOT_BUILD_TESTS)
+  enable_testing()  # before any add_test, including python/'s
+endif()
 add_subdirectory(src)
 add_custom_target(layering ALL
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
@@ -57,6 +60,5 @@ install(FILES derivations/bristlebot.model derivations/bristlebot_forced.model d
 install(DIRECTORY derivations/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/bristlebot/derivations)
 
 if(BRISTLEBOT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -60,4 +60,6 @@ endforeach()
 # Debian's interpreter on the module in the build tree.
 set(BRISTLEBOT_PYTHON_ENV PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
     BRISTLEBOT_CLI=$<TARGET_FILE:bristlebot>)
-add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${CMAKE_CURRENT_BINARY_DIR}/tests)
+if(BRISTLEBOT_BUILD_TESTS)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/python ${CMAKE_CURRENT_BINARY_DIR}/tests)
+endif()

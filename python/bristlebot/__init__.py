@@ -316,7 +316,9 @@ class SweepResult:
     """A physical robot against motor frequency (`bristlebot sweep`).
 
     table: {column: numpy array} with the CSV's columns (f_Hz, Omega_rad_per_s,
-    ..., vbar_orderK_m_per_s, and vbar_sim_* with simulate=True);
+    ..., vbar_orderK_m_per_s, and vbar_sim_* with simulate=True; NaN outside
+    the model's regime), and the status columns ("status", "sim_status") as
+    numpy arrays of str ("ok", "n_not_positive", "series_diverging", ...);
     reversal: the predicted reversal (Omega_leading, Omega_2, Omega_4 in
     rad/s, delta2, delta4, r0, eps); simulated_reversal_hz: sign changes of
     the simulated mean speed.
@@ -325,7 +327,7 @@ class SweepResult:
     def __init__(self, result):
         self.robot = result["robot"]
         self.columns = list(result["columns"])
-        self.table = dict(result["table"])
+        self.table = {name: np.asarray(col) for name, col in dict(result["table"]).items()}
         self.reversal = dict(result["reversal"])
         self.simulated_reversal_hz = result["simulated_reversal_hz"]
 

@@ -9,6 +9,8 @@
 
 #include <filesystem>
 
+#include <limits>
+
 namespace bristlebot::python {
 
 namespace fs = std::filesystem;
@@ -77,15 +79,22 @@ SweepTable sweep_table(const SweepRequest& request) {
     t.robot_name = r.robot.name;
     t.columns = physical::sweep_csv_columns(r);
     const int top = r.options.order - r.options.order % 2;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const physical::SweepRow& row : r.rows) {
         const physical::SeriesAtPoint& s = row.series;
+        // As in the CSV: outside the model's regime the speeds are missing (NaN here, empty there).
+        const bool series_ok = row.status == physical::PointStatus::Ok, sim_ok = row.sim_status == physical::PointStatus::Ok;
         std::vector<double> v = {row.f_hz, s.Omega, s.normalized.omega, s.normalized.xi, s.normalized.lambda, s.eta_leading, s.min_n};
-        for (int K = 2; K <= r.options.order; K += 2) v.push_back(s.vbar(K));
-        v.push_back(s.vbar(top) / r.robot.body_length);
+        for (int K = 2; K <= r.options.order; K += 2) v.push_back(series_ok ? s.vbar(K) : nan);
+        v.push_back(series_ok ? s.vbar(top) / r.robot.body_length : nan);
         if (r.options.simulate)
-            for (double x : {row.sim.vbar, row.sim.vbar / r.robot.body_length, row.sim.max_floquet, row.sim.min_n}) v.push_back(x);
-        if (v.size() != t.columns.size()) throw InternalError("sweep table: columns and values disagree");
+            for (double x : {row.sim.vbar, row.sim.vbar / r.robot.body_length, row.sim.max_floquet, row.sim.min_n})
+                v.push_back(sim_ok ? x : nan);
+        std::vector<std::string> status{physical::status_name(row.status)};
+        if (r.options.simulate) status.push_back(physical::status_name(row.sim_status));
+        if (v.size() + status.size() != t.columns.size()) throw InternalError("sweep table: columns and values disagree");
         for (std::size_t c = 0; c < v.size(); ++c) t.values[t.columns[c]].push_back(v[c]);
+        for (std::size_t c = 0; c < status.size(); ++c) t.labels[t.columns[v.size() + c]].push_back(status[c]);
     }
     const auto& rv = r.reversal;
     t.reversal = {{"Omega_leading", rv.Omega_leading}, {"Omega_2", rv.Omega_2}, {"Omega_4", rv.Omega_4},

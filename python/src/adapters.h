@@ -51,7 +51,8 @@ struct SweepRequest {
 struct SweepTable {
     std::string robot_name;
     std::vector<std::string> columns;
-    std::map<std::string, std::vector<double>> values;
+    std::map<std::string, std::vector<double>> values;        // NaN where a point is outside the model
+    std::map<std::string, std::vector<std::string>> labels;   // the status columns ("ok", "n_not_positive", ...)
     std::map<std::string, double> reversal;  // Omega_leading, Omega_2, Omega_4 [rad/s], delta2, delta4, r0, eps
     std::vector<double> simulated_reversal_hz;
 };

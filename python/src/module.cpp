@@ -126,7 +126,10 @@ PYBIND11_MODULE(_core, m) {
             SweepRequest r{robot, set, model, from_hz, to_hz, points, order, simulate, threads};
             const SweepTable t = run_engine([&] { return sweep_table(r); });
             py::dict table;
-            for (const auto& name : t.columns) table[py::str(name)] = to_array(t.values.at(name));
+            for (const auto& name : t.columns) {
+                if (t.values.count(name)) table[py::str(name)] = to_array(t.values.at(name));
+                else table[py::str(name)] = py::cast(t.labels.at(name));  // status columns: lists of str
+            }
             py::dict result;
             result["robot"] = t.robot_name;
             result["columns"] = t.columns;

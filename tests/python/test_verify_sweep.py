@@ -43,7 +43,8 @@ def cli_csv(*args):
     status, out, err = run_cli("sweep", *args, "--csv", "-")
     assert status == 0, err
     rows = list(csv.reader(io.StringIO(out)))
-    return rows[0], np.array([[float(x) for x in row] for row in rows[1:]])
+    # Numbers, and the status columns (the last one or two) as text.
+    return rows[0], [[float(x) if x not in ("", ) and not x[0].isalpha() else x for x in row] for row in rows[1:]]
 
 
 def test_sweep_table_equals_the_cli_csv():
@@ -52,7 +53,11 @@ def test_sweep_table_equals_the_cli_csv():
     assert s.columns == header and list(s.table) == header
     for i, name in enumerate(header):
         assert s.table[name].shape == (11,)
-        assert s.table[name] == pytest.approx(values[:, i], rel=1e-11, abs=1e-300)  # the CSV has 12 digits
+        column = [row[i] for row in values]
+        if name == "status":
+            assert list(s.table[name]) == column and set(column) == {"ok"}
+        else:
+            assert s.table[name] == pytest.approx(np.array(column), rel=1e-11, abs=1e-300)  # the CSV has 12 digits
     assert np.array_equal(s.table["f_Hz"], np.linspace(20, 120, 11))
     # README: the reversal of the toothbrush robot.
     assert s.reversal["Omega_leading"] / (2 * math.pi) == pytest.approx(70.618235, abs=1e-6)
