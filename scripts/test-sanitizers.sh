@@ -13,9 +13,11 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitiz
 # Set before the build: the build runs bristlebot itself (tests/emit generates C++ with it).
 # fast_unwind_on_malloc=0: libcln has no frame pointers, so the fast unwinder stops inside it and
 # the start-up leak's stack would not show cl_prin_globals_init_helper for the suppression to match.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:fast_unwind_on_malloc=0"
+# malloc_context_size=8: the slow unwinder walks 8 frames per allocation, not 30 (enough to reach
+# the suppressed frame and to locate a leak of ours); the suite runs ~2x faster.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0:fast_unwind_on_malloc=0:malloc_context_size=8"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0"
+export LSAN_OPTIONS="suppressions=$root/.ci/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0:malloc_context_size=8"
 # The consumer-project test (tests/install) builds examples/cpp against the
 # installed, instrumented libraries: it needs the same flags.
 export CXXFLAGS="-fsanitize=address,undefined" LDFLAGS="-fsanitize=address,undefined"
