@@ -397,13 +397,6 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     return rep;
 }
 
-namespace {
-nlohmann::ordered_json num(double v) {
-    if (std::isnan(v)) return nullptr;
-    return v;
-}
-}  // namespace
-
 nlohmann::ordered_json to_json(const ConvergenceReport& r) {
     nlohmann::ordered_json j;
     j["point"] = r.point;
@@ -419,7 +412,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.ngiven)
             s["rows"].push_back({{"eta", x.eta}, {"err_theta", x.err_theta}, {"err_w", x.err_w},
-                                 {"order_theta", num(x.order_theta)}, {"order_w", num(x.order_w)},
+                                 {"order_theta", json_number(x.order_theta)}, {"order_w", json_number(x.order_w)},
                                  {"max_floquet", x.floquet}, {"residual", x.residual}, {"min_n", x.min_n}});
     }
     if (!r.forced.empty()) {
@@ -429,7 +422,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.forced)
             s["rows"].push_back({{"eta", x.eta}, {"r0", x.r0}, {"mean_w", x.mean_measured}, {"mean_w_series", x.mean_series},
-                                 {"err", x.err}, {"order", num(x.order)}, {"max_floquet", x.floquet},
+                                 {"err", x.err}, {"order", json_number(x.order)}, {"max_floquet", x.floquet},
                                  {"residual", x.residual}});
     }
     if (!r.reversal.empty()) {
@@ -440,7 +433,7 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.reversal)
             s["rows"].push_back({{"eta", x.eta}, {"omega_numeric", x.omega_numeric}, {"omega_series", x.omega_series},
-                                 {"err", x.err}, {"order", num(x.order)}, {"leading_correction", x.leading_correction},
+                                 {"err", x.err}, {"order", json_number(x.order)}, {"leading_correction", x.leading_correction},
                                  {"max_floquet", x.floquet}});
     }
     j["max_floquet"] = r.max_floquet;

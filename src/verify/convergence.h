@@ -25,6 +25,7 @@
 
 #include "engine/derivation.h"
 #include "numerics/periodic_orbit.h"
+#include "verify/verify_settings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -39,18 +40,11 @@ struct ConvergenceOptions {
     std::vector<double> etas = {0.2, 0.1, 0.05, 0.025};
     bool ngiven = true, forced = true, reversal = true;
     double slack = 0.3;  // allowed shortfall of an observed order
-    ShootingOptions shooting = default_shooting();
+    ShootingOptions shooting = verify_shooting();
     // Re-solve the smallest-eta orbit of each system at 100x looser
     // tolerances; the difference bounds the integration error.
     bool tolerance_check = true;
 
-    static ShootingOptions default_shooting() {
-        ShootingOptions s;
-        s.integration.abs_tol = 1e-14;
-        s.integration.rel_tol = 1e-14;
-        s.residual_tol = 1e-13;
-        return s;
-    }
 };
 
 // NaN marks "no value" (e.g. the observed order of the first eta).

@@ -217,13 +217,6 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     return rep;
 }
 
-namespace {
-nlohmann::ordered_json num(double v) {
-    if (std::isnan(v)) return nullptr;
-    return v;
-}
-}  // namespace
-
 nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
     nlohmann::ordered_json j;
     j["model"] = r.model;
@@ -245,7 +238,7 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
         x["quantity"] = e.quantity;
         x["error"] = e.error;
         x["order"] = nlohmann::ordered_json::array();
-        for (double o : e.order) x["order"].push_back(num(o));
+        for (double o : e.order) x["order"].push_back(json_number(o));
         x["below_floor"] = e.below_floor;
         errs.push_back(x);
     }

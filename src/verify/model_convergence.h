@@ -22,6 +22,7 @@
 
 #include "engine/derivation.h"
 #include "numerics/periodic_orbit.h"
+#include "verify/verify_settings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,16 +36,9 @@ struct ModelConvergenceOptions {
     int order = 2;
     std::vector<double> etas = {0.2, 0.1, 0.05, 0.025};
     double slack = 0.3;
-    ShootingOptions shooting = default_shooting();
+    ShootingOptions shooting = verify_shooting();
     bool tolerance_check = true;
 
-    static ShootingOptions default_shooting() {
-        ShootingOptions s;
-        s.integration.abs_tol = 1e-14;
-        s.integration.rel_tol = 1e-14;
-        s.residual_tol = 1e-13;
-        return s;
-    }
 };
 
 // One measured error per eta and the order observed from the previous eta

@@ -55,7 +55,7 @@ int main() try {
     const Derivation d = derive(model, point, dopt);
     const verify::ModelSystem system(model);
     const gen::Parameters p{};
-    const ShootingOptions shooting = verify::ModelConvergenceOptions::default_shooting();
+    const ShootingOptions shooting = verify::verify_shooting();
 
     struct Column {
         std::string name;

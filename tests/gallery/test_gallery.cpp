@@ -151,7 +151,7 @@ TEST_CASE("bristlebot_model_file_matches_ngiven_system") {
                     for (int i = 0; i < 4; ++i) worst = std::max(worst, rel(Ja[i], Jb[i]));
                 }
         CHECK(worst <= 1e-12);
-        ShootingOptions so = verify::ModelConvergenceOptions::default_shooting();
+        ShootingOptions so = verify::verify_shooting();
         const auto th = verify::ModelSystem::truncated(d, "theta", eta, K), wk = verify::ModelSystem::truncated(d, "w", eta, K);
         const auto oh = find_periodic_orbit(hand, {th.value(0), wk.value(0)}, so);
         const CompiledOrbit om = find_compiled_orbit(rhs, {th.value(0), wk.value(0)}, so);
