@@ -63,23 +63,34 @@ std::vector<ex> reversal_series(const std::vector<std::vector<ex>>& velocity_tay
     };
     if (!T(0, 0).is_zero()) throw ModelError("the leading velocity term does not vanish at the reversal point");
     if (T(0, 1).is_zero()) throw ModelError("the leading velocity term has a double root at the reversal point");
-    const symbol h("h");
+    // The root p = at + d(h), d = sum_{n>=1} delta_n h^n, of
+    //   F(h, d) = sum_i h^i sum_q T(i, q) d^q.
+    // pw[q][m] = [h^m] d^q. Coefficient n of F(h, d(h)) contains delta_n
+    // only through T(0, 1) delta_n, and [h^n] d^q for q >= 2 needs only
+    // delta_1..delta_(n-q+1): so each order costs O(n^2) products of the
+    // coefficients (the earlier recomputation of F per order cost O(n^4)).
+    auto simplify = [](const ex& e) { return is_a<numeric>(e) ? e : normal(e); };
     std::vector<ex> delta{at};
-    for (std::size_t order = 1; order <= P; ++order) {
-        ex D = 0;
-        for (std::size_t q = 1; q < order; ++q) D += delta[q] * pow(h, static_cast<int>(q));
-        ex G = 0;
-        for (std::size_t i = 0; i <= order; ++i) {
-            ex inner = 0;
-            ex Dq = 1;
-            for (std::size_t q = 0; q + i <= order; ++q) {
-                if (q > 0) Dq = expand(Dq * D);
-                inner += T(i, q) * Dq;
-            }
-            G += pow(h, static_cast<int>(i)) * inner;
+    std::vector<std::vector<ex>> pw(P + 1, std::vector<ex>(P + 1, ex(0)));
+    pw[0][0] = 1;
+    for (std::size_t n = 1; n <= P; ++n) {
+        for (std::size_t q = 2; q <= n; ++q) {
+            ex c = 0;
+            for (std::size_t a = q - 1; a + 1 <= n; ++a)
+                if (!pw[q - 1][a].is_zero() && !delta[n - a].is_zero()) c += pw[q - 1][a] * delta[n - a];
+            pw[q][n] = simplify(c);
         }
-        const ex known = expand(G).coeff(h, static_cast<int>(order));
-        delta.push_back(normal(-known / T(0, 1)));
+        ex known = 0;
+        for (std::size_t i = 0; i <= n; ++i)
+            for (std::size_t q = 0; q + i <= n; ++q) {
+                if (i == 0 && q == 1) continue;  // the unknown delta_n
+                const ex& power = pw[q][n - i];
+                if (power.is_zero()) continue;
+                const ex t = T(i, q);
+                if (!t.is_zero()) known += t * power;
+            }
+        delta.push_back(simplify(-known / T(0, 1)));
+        pw[1][n] = delta[n];
     }
     return delta;
 }
