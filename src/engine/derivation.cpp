@@ -189,28 +189,14 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
     const long K = d.order;
     const exmap point = reversal_values(d, m, p, x);
     ExpressionGraph graph(m);
-    // The series variable is u with p = at + W u. Coefficient q of
-    // 1/D_k(p), D_k = |det L(k)|^2, has the denominator D_k(at)^(q+1); the
-    // elements share one denominator, so without the scale every use of
-    // 1/D_k would carry D_k(at)^K. With W a multiple of every D_k(at), the
-    // coefficients of 1/D_k in u have the denominator D_k(at) only.
-    numeric W = 1;
-    {
-        const HarmonicOperator& op = graph.harmonic_operator();
-        exmap at_point = point;
-        for (auto& [s, v] : at_point) v = v.subs(p == m.reversal()->at);
-        at_point[p] = m.reversal()->at;
-        for (long k = 0; k <= K + 1; ++k) {
-            const ex Dk = normal(op.inverse(static_cast<int>(k)).denominator.subs(at_point));
-            if (!is_a<numeric>(Dk) || !ex_to<numeric>(Dk).is_rational() || Dk.is_zero()) continue;
-            W = lcm(W, abs(ex_to<numeric>(Dk).numer()));
-        }
-    }
-    const symbol u("u");
+    // The series variable is t = p - at. (Coefficient q of 1/D_k(p) has the
+    // denominator D_k(at)^(q+1): each series carries its own scale, see
+    // truncated_series.h.)
+    const symbol t("t");
     exmap values = point;
-    for (auto& [s, v] : values) v = v.subs(p == m.reversal()->at + W * u);
-    values[p] = m.reversal()->at + W * u;
-    TaylorRing ring(values, u, K + 1);
+    for (auto& [s, v] : values) v = v.subs(p == m.reversal()->at + t);
+    values[p] = m.reversal()->at + t;
+    TaylorRing ring(values, t, K + 1);
     PerturbationEngine<TaylorRing> engine(graph, ring);
     for (long j = 0; j <= K; ++j) {
         ring.set_precision(std::max<long>(K - j + 1, 2));
@@ -223,10 +209,9 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
     for (long j = 0; j <= K; ++j) {
         const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
         if (mean.is_zero()) continue;
-        numeric Wq = 1;  // coefficient q in t = W u is coefficient q in u over W^q
-        for (long q = 0; q < mean.precision() && q <= K - j + 1; ++q, Wq *= W) {
+        for (long q = 0; q < mean.precision() && q <= K - j + 1; ++q) {
             mean.real_coefficient(c, q);
-            taylor[static_cast<std::size_t>(j)].push_back(numeric(to_cl_RA(c)) / Wq);
+            taylor[static_cast<std::size_t>(j)].push_back(numeric(to_cl_RA(c)));
         }
     }
     fmpq_clear(c);

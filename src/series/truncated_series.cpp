@@ -36,6 +36,13 @@ std::vector<unsigned> SeriesPrecision::factorize(const fmpz_t q_in) {
         if (e.size() <= i) e.resize(i + 1, 0);
         ++e[i];
     };
+    for (std::size_t i = 0; i < powers_.size() && fmpz_cmp_ui(q, 1) > 0; ++i) {
+        while (fmpz_divisible(q, powers_[i][1])) {
+            if (e.size() <= i) e.resize(i + 1, 0);
+            ++e[i];
+            fmpz_divexact(q, q, powers_[i][1]);
+        }
+    }
     for (ulong prime = 2; prime < 200 && fmpz_cmp_ui(q, 1) > 0; ++prime) {
         while (fmpz_divisible_si(q, static_cast<slong>(prime))) {
             fmpz_set_ui(p, prime);
@@ -100,6 +107,24 @@ TruncatedSeries TruncatedSeries::quotient(const fmpq_poly_t num_re, const fmpq_p
         fmpq_poly_sub(im, im, t);
         fmpq_poly_div_series(re, re, norm, n);
         fmpq_poly_div_series(im, im, norm, n);
+        // The scale S = |P(0)|, P the primitive integer multiple of the
+        // norm: coefficient q of N/P times S^q has a denominator that does
+        // not grow with q.
+        fmpz_poly_t P;
+        fmpz_poly_init(P);
+        fmpq_poly_get_numerator(P, norm);
+        fmpz_poly_primitive_part(P, P);
+        fmpq_t S;
+        fmpq_init(S);
+        fmpz_poly_get_coeff_fmpz(fmpq_numref(S), P, 0);
+        fmpz_abs(fmpq_numref(S), fmpq_numref(S));
+        fmpz_poly_clear(P);
+        if (!fmpz_is_one(fmpq_numref(S))) {
+            fmpq_poly_rescale(re, re, S);
+            fmpq_poly_rescale(im, im, S);
+            r.scale_ = precision->factorize(fmpq_numref(S));
+        }
+        fmpq_clear(S);
         // Over the common denominator lcm(dre, dim).
         fmpz_t dre, dim, l, s;
         fmpz_init(dre);
@@ -133,6 +158,9 @@ void TruncatedSeries::coefficient(fmpq_t out, const fmpz_poly_t part, long q) co
     fmpz_one(fmpq_denref(out));
     for (std::size_t i = 0; i < den_.size(); ++i)
         if (den_[i]) fmpz_mul(fmpq_denref(out), fmpq_denref(out), precision_->power(i, den_[i]));
+    for (std::size_t i = 0; i < scale_.size(); ++i)
+        if (scale_[i] && q > 0)
+            fmpz_mul(fmpq_denref(out), fmpq_denref(out), precision_->power(i, scale_[i] * static_cast<unsigned>(q)));
     fmpq_canonicalise(out);
 }
 
@@ -148,6 +176,7 @@ TruncatedSeries TruncatedSeries::real_part_times2() const {
     r.n_ = n_;
     r.precision_ = precision_;
     r.den_ = den_;
+    r.scale_ = scale_;
     fmpz_poly_scalar_mul_si(r.re_, re_, 2);
     return r;
 }
@@ -170,20 +199,50 @@ TruncatedSeries TruncatedSeries::times_ik_power(long k, int m) const {
     return r;
 }
 
-void TruncatedSeries::lifted(const std::vector<unsigned>& common, fmpz_poly_t re, fmpz_poly_t im) const {
-    fmpz_t s;
-    fmpz_init_set_ui(s, 1);
-    bool scaled = false;
-    for (std::size_t i = 0; i < common.size(); ++i) {
-        const unsigned have = i < den_.size() ? den_[i] : 0;
-        if (common[i] > have) fmpz_mul(s, s, precision_->power(i, common[i] - have)), scaled = true;
+namespace {
+std::vector<unsigned> largest(const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
+    std::vector<unsigned> r(std::max(a.size(), b.size()), 0);
+    for (std::size_t i = 0; i < r.size(); ++i)
+        r[i] = std::max(i < a.size() ? a[i] : 0u, i < b.size() ? b[i] : 0u);
+    return r;
+}
+
+// s = prod basis[i]^(to[i] - from[i]); false if that is 1.
+bool ratio(fmpz_t s, const std::vector<unsigned>& to, const std::vector<unsigned>& from, SeriesPrecision& basis) {
+    fmpz_one(s);
+    bool any = false;
+    for (std::size_t i = 0; i < to.size(); ++i) {
+        const unsigned have = i < from.size() ? from[i] : 0;
+        if (to[i] > have) fmpz_mul(s, s, basis.power(i, to[i] - have)), any = true;
     }
-    if (scaled) {
-        fmpz_poly_scalar_mul_fmpz(re, re_, s);
-        fmpz_poly_scalar_mul_fmpz(im, im_, s);
-    } else {
-        fmpz_poly_set(re, re_);
-        fmpz_poly_set(im, im_);
+    return any;
+}
+
+// Coefficient q of p times r^q.
+void rescale(fmpz_poly_t p, const fmpz_t r) {
+    fmpz_t power;
+    fmpz_init_set(power, r);
+    for (slong q = 1; q < fmpz_poly_length(p); ++q) {
+        fmpz_mul(p->coeffs + q, p->coeffs + q, power);
+        if (q + 1 < fmpz_poly_length(p)) fmpz_mul(power, power, r);
+    }
+    fmpz_clear(power);
+}
+}  // namespace
+
+void TruncatedSeries::lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, fmpz_poly_t re,
+                             fmpz_poly_t im) const {
+    fmpz_poly_set(re, re_);
+    fmpz_poly_set(im, im_);
+    fmpz_t s;
+    fmpz_init(s);
+    if (ratio(s, scale, scale_, *precision_)) {
+        rescale(re, s);
+        rescale(im, s);
+    }
+    if (ratio(s, den, den_, *precision_)) {
+        fmpz_poly_scalar_mul_fmpz(re, re, s);
+        fmpz_poly_scalar_mul_fmpz(im, im, s);
     }
     fmpz_clear(s);
 }
@@ -193,14 +252,13 @@ TruncatedSeries TruncatedSeries::sum(const TruncatedSeries& b, bool subtract) co
     TruncatedSeries r;
     r.n_ = std::min(n_, b.n_);
     r.precision_ = precision_ ? precision_ : b.precision_;
-    r.den_.assign(std::max(den_.size(), b.den_.size()), 0);
-    for (std::size_t i = 0; i < r.den_.size(); ++i)
-        r.den_[i] = std::max(i < den_.size() ? den_[i] : 0u, i < b.den_.size() ? b.den_[i] : 0u);
+    r.den_ = largest(den_, b.den_);
+    r.scale_ = largest(scale_, b.scale_);
     fmpz_poly_t bre, bim;
     fmpz_poly_init(bre);
     fmpz_poly_init(bim);
-    lifted(r.den_, r.re_, r.im_);
-    b.lifted(r.den_, bre, bim);
+    lifted(r.den_, r.scale_, r.re_, r.im_);
+    b.lifted(r.den_, r.scale_, bre, bim);
     if (subtract) {
         fmpz_poly_sub(r.re_, r.re_, bre);
         fmpz_poly_sub(r.im_, r.im_, bim);
@@ -230,14 +288,33 @@ TruncatedSeries operator-(const TruncatedSeries& a, const TruncatedSeries& b) {
     return a.sum(b, true);
 }
 
-TruncatedSeries operator*(const TruncatedSeries& a, const TruncatedSeries& b) {
-    if (a.is_zero() || b.is_zero()) return TruncatedSeries();
+TruncatedSeries operator*(const TruncatedSeries& a_in, const TruncatedSeries& b_in) {
+    if (a_in.is_zero() || b_in.is_zero()) return TruncatedSeries();
     TruncatedSeries r;
-    r.precision_ = a.precision_ ? a.precision_ : b.precision_;
-    r.n_ = std::min({a.n_, b.n_, r.precision_->current});
-    r.den_.assign(std::max(a.den_.size(), b.den_.size()), 0);
+    r.precision_ = a_in.precision_ ? a_in.precision_ : b_in.precision_;
+    r.n_ = std::min({a_in.n_, b_in.n_, r.precision_->current});
+    r.den_.assign(std::max(a_in.den_.size(), b_in.den_.size()), 0);
     for (std::size_t i = 0; i < r.den_.size(); ++i)
-        r.den_[i] = (i < a.den_.size() ? a.den_[i] : 0) + (i < b.den_.size() ? b.den_[i] : 0);
+        r.den_[i] = (i < a_in.den_.size() ? a_in.den_[i] : 0) + (i < b_in.den_.size() ? b_in.den_[i] : 0);
+    // Both factors over the common scale (copies only when a scale differs).
+    r.scale_ = largest(a_in.scale_, b_in.scale_);
+    TruncatedSeries a_scaled, b_scaled;
+    auto to_common_scale = [&](const TruncatedSeries& x, TruncatedSeries& copy) -> const TruncatedSeries& {
+        fmpz_t s;
+        fmpz_init(s);
+        const bool differs = ratio(s, r.scale_, x.scale_, *r.precision_);
+        if (differs) {
+            copy = x;
+            fmpz_poly_truncate(copy.re_, r.n_);
+            fmpz_poly_truncate(copy.im_, r.n_);
+            rescale(copy.re_, s);
+            rescale(copy.im_, s);
+        }
+        fmpz_clear(s);
+        return differs ? copy : x;
+    };
+    const TruncatedSeries& a = to_common_scale(a_in, a_scaled);
+    const TruncatedSeries& b = to_common_scale(b_in, b_scaled);
     const long n = r.n_;
     const bool ar = !fmpz_poly_is_zero(a.re_), ai = !fmpz_poly_is_zero(a.im_);
     const bool br = !fmpz_poly_is_zero(b.re_), bi = !fmpz_poly_is_zero(b.im_);

@@ -1,14 +1,23 @@
 // TruncatedSeries: an element of Q(i)[[t]] known modulo t^n,
-//   (re(t) + i im(t)) / prod_i basis[i]^den[i]  mod t^n,
-// with re and im FLINT integer polynomials (fmpz_poly) over a product of
+//   sum_q (re_q + i im_q) t^q / (B S^q),  B = prod_i basis[i]^den[i],
+//                                         S = prod_i basis[i]^scale[i],
+// with re and im FLINT integer polynomials (fmpz_poly) and B, S products of
 // powers of registered integers, as ScaledGaussian: no gcd during the
 // derivation (an fmpq_poly normalizes its content after every operation,
-// which was a third of the run time). It is the
-// coefficient ring of the reversal series at a rational point: there the
-// model's parameters are rational except the reversal parameter p = at + t,
-// and omega_inv needs only the Taylor coefficients of each mean(w_j) about
-// t = 0, to an order that decreases with j (see SeriesPrecision), instead
-// of the rational functions of p a symbolic derivation would build.
+// which was a third of the run time). It is the coefficient ring of the
+// reversal series at a rational point: there the model's parameters are
+// rational except the reversal parameter p = at + t, and omega_inv needs
+// only the Taylor coefficients of each mean(w_j) about t = 0, to an order
+// that decreases with j (see SeriesPrecision), instead of the rational
+// functions of p a symbolic derivation would build.
+// Why the scale S: coefficient q of 1/D(at + t), D an integer polynomial,
+// has the denominator D(at)^(q+1); with S = D(at) every numerator is an
+// integer of the size of the value. S is per element: a product's scale is
+// the least common multiple (largest exponents) of its factors' scales, so
+// the low orders, which need the most coefficients, carry only the few
+// D_k(at) that occur in them. (One scale shared by every element, the lcm
+// of all D_k(at) up to order K, made coefficient q of order 2 carry W^q
+// for nothing: 4900-bit integers for a 450-bit value at K = 16.)
 // A product is known to the smaller precision of its factors and of the
 // precision in force (SeriesPrecision::current), a sum to the smaller of
 // its terms; so the precision set for the order being solved bounds every
@@ -35,8 +44,9 @@ public:
     SeriesPrecision(const SeriesPrecision&) = delete;
     SeriesPrecision& operator=(const SeriesPrecision&) = delete;
     long current = 1;
-    // Exponents with q = prod basis[i]^e[i] (q > 0); small primes are split
-    // off so that denominators share factors.
+    // Exponents with q = prod basis[i]^e[i] (q > 0): the registered factors
+    // and small primes are divided out first, so that denominators share
+    // factors; what remains is registered.
     std::vector<unsigned> factorize(const fmpz_t q);
     // basis[i]^e
     const fmpz* power(std::size_t i, unsigned e);
@@ -53,12 +63,13 @@ public:
     // The rational number r (real) known to precision n.
     TruncatedSeries(const fmpq_t r, long n, SeriesPrecision* precision);
     ~TruncatedSeries() { clear(); }
-    TruncatedSeries(const TruncatedSeries& o) : den_(o.den_), n_(o.n_), precision_(o.precision_) {
+    TruncatedSeries(const TruncatedSeries& o) : den_(o.den_), scale_(o.scale_), n_(o.n_), precision_(o.precision_) {
         init();
         fmpz_poly_set(re_, o.re_);
         fmpz_poly_set(im_, o.im_);
     }
-    TruncatedSeries(TruncatedSeries&& o) noexcept : den_(std::move(o.den_)), n_(o.n_), precision_(o.precision_) {
+    TruncatedSeries(TruncatedSeries&& o) noexcept
+        : den_(std::move(o.den_)), scale_(std::move(o.scale_)), n_(o.n_), precision_(o.precision_) {
         init();
         fmpz_poly_swap(re_, o.re_);
         fmpz_poly_swap(im_, o.im_);
@@ -68,6 +79,7 @@ public:
             fmpz_poly_set(re_, o.re_);
             fmpz_poly_set(im_, o.im_);
             den_ = o.den_;
+            scale_ = o.scale_;
             n_ = o.n_;
             precision_ = o.precision_;
         }
@@ -77,6 +89,7 @@ public:
         fmpz_poly_swap(re_, o.re_);
         fmpz_poly_swap(im_, o.im_);
         den_.swap(o.den_);
+        scale_.swap(o.scale_);
         n_ = o.n_;
         precision_ = o.precision_;
         return *this;
@@ -116,12 +129,14 @@ private:
         fmpz_poly_truncate(im_, n_);
     }
     void coefficient(fmpq_t out, const fmpz_poly_t part, long q) const;
-    // Numerator parts over the denominator `common` (>= den_).
-    void lifted(const std::vector<unsigned>& common, fmpz_poly_t re, fmpz_poly_t im) const;
+    // Numerator parts over the denominators B' S'^q given by `den` (>= den_)
+    // and `scale` (>= scale_).
+    void lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, fmpz_poly_t re,
+                fmpz_poly_t im) const;
     TruncatedSeries sum(const TruncatedSeries& b, bool subtract) const;
 
     fmpz_poly_t re_, im_;
-    std::vector<unsigned> den_;
+    std::vector<unsigned> den_, scale_;
     long n_;  // known modulo t^n_; unlimited only for the exact zero
     SeriesPrecision* precision_ = nullptr;
 };
