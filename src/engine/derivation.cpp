@@ -198,14 +198,36 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
     values[p] = m.reversal()->at + t;
     TaylorRing ring(values, t, K + 1);
     PerturbationEngine<TaylorRing> engine(graph, ring);
-    for (long j = 0; j <= K; ++j) {
-        ring.set_precision(std::max<long>(K - j + 1, 2));
-        engine.solve_to(static_cast<std::size_t>(j));
-    }
     const std::size_t v = static_cast<std::size_t>(m.function_index(*m.velocity()));
-    std::vector<std::vector<ex>> taylor(static_cast<std::size_t>(K) + 1);
+    // How many coefficients order j needs. With L the leading order of the
+    // velocity, P = K - L and d = omega_inv - at of valuation nu in the small
+    // parameter, v_(L+i) enters omega_inv through order P only with its
+    // coefficients q <= (P - i)/nu (see reversal_series). nu is the first
+    // i >= 1 with v_(L+i)(at) != 0 (until then every delta_i vanishes), so it
+    // is known once that order is solved; before, nu >= i is all that is
+    // known. Orders up to L take every coefficient they could need (their
+    // products feed every later order). For the bristle-bot the odd orders
+    // vanish, nu = 2, and orders above 4 need half the coefficients.
+    long leading = -1, valuation = 0;
     fmpq_t c;
     fmpq_init(c);
+    for (long j = 0; j <= K; ++j) {
+        long precision = K - j + 1;
+        if (leading >= 0) {
+            const long i = j - leading, P = K - leading;
+            precision = (P - i) / (valuation > 0 ? valuation : std::max<long>(i, 1)) + 1;
+        }
+        ring.set_precision(std::max<long>(precision, 2));
+        engine.solve_to(static_cast<std::size_t>(j));
+        const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
+        if (leading < 0) {
+            if (!mean.is_zero()) leading = j;
+        } else if (valuation == 0 && !mean.is_zero()) {
+            mean.real_coefficient(c, 0);
+            if (!fmpq_is_zero(c)) valuation = j - leading;
+        }
+    }
+    std::vector<std::vector<ex>> taylor(static_cast<std::size_t>(K) + 1);
     for (long j = 0; j <= K; ++j) {
         const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
         if (mean.is_zero()) continue;
