@@ -119,7 +119,7 @@ public:
     Elem rational(long p, long q) const;
     // The value at t = 0 (the expansion point).
     static GiNaC::ex to_ex(const Elem& x);
-    static Elem reduce(const Elem& x) { return x; }
+    static Elem reduce(const Elem& x) { return x.reduced(); }
     static constexpr bool exact = true;
     const GiNaC::exmap& values() const { return values_; }
     // Products from now on are truncated to n terms.

@@ -164,6 +164,34 @@ void TruncatedSeries::coefficient(fmpq_t out, const fmpz_poly_t part, long q) co
     fmpq_canonicalise(out);
 }
 
+TruncatedSeries TruncatedSeries::reduced() const {
+    if (is_zero()) return *this;
+    bool any = false;
+    for (unsigned e : den_) any = any || e > 0;
+    if (!any) return *this;
+    TruncatedSeries r = *this;
+    fmpz_t g, h;
+    fmpz_init(g);
+    fmpz_init(h);
+    fmpz_poly_content(g, r.re_);
+    fmpz_poly_content(h, r.im_);
+    fmpz_gcd(g, g, h);
+    fmpz_one(h);  // the product of the cancelled factors
+    for (std::size_t i = 0; i < r.den_.size(); ++i)
+        while (r.den_[i] > 0 && fmpz_divisible(g, precision_->power(i, 1))) {
+            fmpz_divexact(g, g, precision_->power(i, 1));
+            fmpz_mul(h, h, precision_->power(i, 1));
+            --r.den_[i];
+        }
+    if (!fmpz_is_one(h)) {
+        fmpz_poly_scalar_divexact_fmpz(r.re_, r.re_, h);
+        fmpz_poly_scalar_divexact_fmpz(r.im_, r.im_, h);
+    }
+    fmpz_clear(g);
+    fmpz_clear(h);
+    return r;
+}
+
 TruncatedSeries TruncatedSeries::conj() const {
     TruncatedSeries r = *this;
     fmpz_poly_neg(r.im_, r.im_);

@@ -107,6 +107,10 @@ public:
     void real_coefficient(fmpq_t out, long q) const { coefficient(out, re_, q); }
     void imaginary_coefficient(fmpq_t out, long q) const { coefficient(out, im_, q); }
 
+    // The same value with the basis factors that divide every numerator
+    // coefficient cancelled from B: kept small, the integers of later
+    // products stay near the size of the values.
+    TruncatedSeries reduced() const;
     TruncatedSeries conj() const;
     TruncatedSeries real_part_times2() const;
     TruncatedSeries times_ik_power(long k, int m) const;
