@@ -42,13 +42,13 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
         t = 0.9 * std::pow(K / 32, 4);
         break;
     case RingKind::Symbolic:
-    case RingKind::Automatic:  // all parameters free: 6.5 s at K = 6, x7.75 per order (K = 7: 47 s, K = 8: 311 s)
-        t = 6.5 * std::pow(7.75, K - 6);
+    case RingKind::Automatic:  // all parameters free (FLINT numerators): 2.1 s at K = 6, 74 s at K = 8, x6 per order
+        t = 2.2 * std::pow(6.0, K - 6);
         break;
     }
-    // The reversal at a numeric point reruns the engine with omega free:
-    // 1 s at K = 8, x4 per order (measured K = 8..10).
-    if (o.reversal && ring == RingKind::Exact) t += 1.0 * std::pow(4.0, K - 8);
+    // The reversal at a numeric point: one derivation in truncated Taylor
+    // series (docs/benchmarks.md): 12 s at K = 32, ~ K^5.5 (measured K = 16..32).
+    if (o.reversal && ring == RingKind::Exact) t += 12.0 * std::pow(K / 32, 5.5);
     return t;
 }
 
