@@ -8,3 +8,13 @@ foreach(case point1_order8 point1_order16 point1_order32 point2_order8 point2_or
   add_test(NAME rings.golden_${case} COMMAND test_rings_golden -tc=${case})
   set_tests_properties(rings.golden_${case} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The reversal series at a rational point against the symbolic route (exact
+# equality of every delta_p: detects errors, not only change).
+add_executable(test_reversal_paths test_reversal_paths.cpp)
+target_link_libraries(test_reversal_paths PRIVATE bristlebot_engine)
+target_compile_definitions(test_reversal_paths PRIVATE ODD_ORDERS_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/odd_orders.model")
+foreach(case bristlebot_tuned bristlebot_forced shaken_floor odd_orders)
+  add_test(NAME rings.reversal_two_routes_${case} COMMAND test_reversal_paths -tc=${case})
+  set_tests_properties(rings.reversal_two_routes_${case} PROPERTIES TIMEOUT 600)
+endforeach()
