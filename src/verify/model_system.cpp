@@ -4,8 +4,12 @@
 #include "model/canonical_print.h"
 #include "series/scoped_digits.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace bristlebot::verify {
 
@@ -15,99 +19,235 @@ namespace {
 
 std::string derivative_name(const std::string& f, int m) { return f + std::string(std::size_t(m), '\''); }
 
-// GiNaC expression -> Bytecode, one register per distinct subexpression.
-// Sums and products are compiled in canonical operand order, so the
-// rounding (and every printed digit downstream) is the same on every run.
+// GiNaC expression -> Bytecode. The program must be the same on every run,
+// or the last bits of every integrated value (and every printed digit
+// downstream) move between runs. Two things in GiNaC's forms depend on its
+// hash order, which follows addresses (ASLR): the order of the operands of
+// sums and products, and the sign of a sum inside a product or power
+// (mul::eval and power::eval make a sum "unit normal" by the sign of its
+// first term in storage order, so one run holds a*(x - y) and the next
+// -a*(y - x)). So every subexpression is compiled as a signed value: a
+// register that holds its magnitude in an orientation chosen without GiNaC's
+// order (the first term of a sum, in sign-free canonical text order, taken
+// positive), and a sign. IEEE arithmetic is symmetric under negation, so e
+// and -e compile to the same instructions with opposite signs. Terms and
+// factors are visited in sign-free canonical text order, and identical
+// instructions are emitted once (value numbering), so the program does not
+// depend on which subexpressions GiNaC happens to share.
 class ExpressionCompiler {
 public:
     ExpressionCompiler(Bytecode& code, std::map<ex, std::uint32_t, ex_is_less> inputs, const Model& model)
-        : code_(code), memo_(std::move(inputs)), model_(model) {}
+        : code_(code), model_(model) {
+        for (const auto& [e, r] : inputs) memo_.emplace(e, Signed{r, false});
+    }
 
-    std::uint32_t compile(const ex& e) {
+    // A register holding the value of e.
+    std::uint32_t compile(const ex& e) { return value(signed_value(e)); }
+
+private:
+    struct Signed {
+        std::uint32_t reg;
+        bool negative;  // the value is -reg
+    };
+
+    Signed signed_value(const ex& e) {
         auto it = memo_.find(e);
         if (it != memo_.end()) return it->second;
-        const std::uint32_t r = build(e);
+        const Signed r = build(e);
         memo_.emplace(e, r);
         return r;
     }
+    std::uint32_t value(Signed s) { return s.negative ? unary(OpCode::Neg, s.reg) : s.reg; }
 
-private:
-    std::uint32_t constant(double v) { return code_.emit({OpCode::Constant, 0, 0, v}); }
-    std::uint32_t binary(OpCode op, std::uint32_t a, std::uint32_t b) { return code_.emit({op, a, b, 0.0}); }
-    std::uint32_t unary(OpCode op, std::uint32_t a, double v = 0.0) { return code_.emit({op, a, 0, v}); }
+    std::uint32_t emit(const Instruction& ins) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &ins.value, sizeof bits);
+        const auto key = std::make_tuple(int(ins.op), ins.a, ins.b, bits);
+        auto it = emitted_.find(key);
+        if (it != emitted_.end()) return it->second;
+        const std::uint32_t r = code_.emit(ins);
+        emitted_.emplace(key, r);
+        return r;
+    }
+    std::uint32_t constant(double v) { return emit({OpCode::Constant, 0, 0, v}); }
+    std::uint32_t binary(OpCode op, std::uint32_t a, std::uint32_t b) { return emit({op, a, b, 0.0}); }
+    std::uint32_t unary(OpCode op, std::uint32_t a, double v = 0.0) { return emit({op, a, 0, v}); }
 
-    std::uint32_t build(const ex& e) {
+    double to_double(const ex& e) {
+        const ScopedDigits precision(ScopedDigits::for_double);
+        const ex v = e.evalf();
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+            throw ModelError("model '" + model_.name() + "': the equations contain the non-real constant " + canonical_string(e));
+        return ex_to<numeric>(v).to_double();
+    }
+
+    // The sign-free text of e (see above): a key that orders terms and
+    // factors the same way on every run and is equal for e and -e. It
+    // follows the structure the compiler gives e: a sum is written with
+    // its first term positive, a product or power of sums from their
+    // oriented forms, so nested sums in either of GiNaC's orientations
+    // give the same key (canonical_string leaves a lone power of a sum as
+    // GiNaC stores it).
+    struct Text {
+        bool negative;
+        std::string text;
+        std::string with_sign() const { return negative ? "-" + text : text; }
+    };
+    const Text& text(const ex& e) {
+        auto it = texts_.find(e);
+        if (it != texts_.end()) return it->second;
+        return texts_.emplace(e, build_text(e)).first->second;
+    }
+    Text build_text(const ex& e) {
+        if (is_a<numeric>(e)) {
+            const numeric& n = ex_to<numeric>(e);
+            if (n.is_real()) return {n.is_negative(), canonical_string(abs(n))};
+            return {false, canonical_string(e)};
+        }
+        if (is_a<add>(e)) {
+            std::vector<Text> terms;
+            for (const ex& t : e) terms.push_back(text(t));
+            std::sort(terms.begin(), terms.end(), [](const Text& a, const Text& b) {
+                return a.text != b.text ? a.text < b.text : a.negative < b.negative;
+            });
+            std::string s = "(" + terms[0].text;
+            for (std::size_t i = 1; i < terms.size(); ++i)
+                s += (terms[i].negative == terms[0].negative ? "+" : "-") + terms[i].text;
+            return {terms[0].negative, s + ")"};
+        }
+        if (is_a<mul>(e)) {
+            bool negative = false;
+            std::string coefficient;
+            std::vector<std::string> factors;
+            for (const ex& f : e) {
+                const Text t = text(f);
+                negative = negative != t.negative;
+                if (is_a<numeric>(f)) {
+                    if (t.text != "1") coefficient = t.text;
+                } else factors.push_back(t.text);
+            }
+            std::sort(factors.begin(), factors.end());
+            std::string s = coefficient;
+            for (const std::string& f : factors) s += (s.empty() ? "" : "*") + f;
+            return {negative, s};
+        }
+        if (is_a<power>(e)) {
+            const ex expo = e.op(1);
+            const Text b = text(e.op(0));
+            if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer())
+                return {b.negative && ex_to<numeric>(expo).is_odd(), b.text + "^" + canonical_string(expo)};
+            return {false, "(" + b.with_sign() + ")^(" + text(expo).with_sign() + ")"};
+        }
+        if (is_a<function>(e)) {
+            std::string s = ex_to<function>(e).get_name() + "(";
+            for (std::size_t i = 0; i < e.nops(); ++i) s += (i ? "," : "") + text(e.op(i)).with_sign();
+            return {false, s + ")"};
+        }
+        return {false, canonical_string(e)};
+    }
+    // The operands of a sum or product in the order of their sign-free text.
+    exvector sorted_operands(const ex& e) {
+        std::vector<std::pair<std::string, ex>> keyed;
+        for (const ex& x : e) keyed.push_back({text(x).text, x});
+        std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        exvector out;
+        for (const auto& [k, x] : keyed) out.push_back(x);
+        return out;
+    }
+
+    Signed build(const ex& e) {
         if (is_a<numeric>(e) || is_a<GiNaC::constant>(e)) {
-            const ScopedDigits precision(ScopedDigits::for_double);
-            const ex v = e.evalf();
-            if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
-                throw ModelError("model '" + model_.name() + "': the equations contain the non-real constant " + canonical_string(e));
-            return constant(ex_to<numeric>(v).to_double());
+            const double v = to_double(e);
+            return {constant(std::abs(v)), std::signbit(v)};
         }
         if (is_a<symbol>(e))
             throw ModelError("model '" + model_.name() + "': verify cannot give '" + canonical_string(e) +
                              "' a value (not a parameter, unknown, given function or tau)");
         if (is_a<add>(e)) {
-            const exvector ops = canonical_operands(e);
-            std::uint32_t r = compile(ops[0]);
-            for (std::size_t i = 1; i < ops.size(); ++i) r = binary(OpCode::Add, r, compile(ops[i]));
-            return r;
+            const exvector terms = sorted_operands(e);
+            const Signed first = signed_value(terms[0]);
+            std::uint32_t r = first.reg;
+            for (std::size_t i = 1; i < terms.size(); ++i) {
+                const Signed t = signed_value(terms[i]);
+                r = binary(t.negative == first.negative ? OpCode::Add : OpCode::Sub, r, t.reg);
+            }
+            return {r, first.negative};
         }
         if (is_a<mul>(e)) {
-            exvector numerator, denominator;
-            for (const ex& f : canonical_operands(e)) {
-                if (is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative())
-                    denominator.push_back(power(f.op(0), -f.op(1)));
-                else
-                    numerator.push_back(f);
+            bool negative = false;
+            std::vector<std::uint32_t> numerator, denominator;
+            for (const ex& f : e) {
+                if (!is_a<numeric>(f)) continue;
+                const double v = to_double(f);
+                negative = negative != std::signbit(v);
+                if (std::abs(v) != 1.0) numerator.push_back(constant(std::abs(v)));
             }
-            bool negate = false;
-            if (!numerator.empty() && numerator.front().is_equal(-1)) {
-                negate = true;
-                numerator.erase(numerator.begin());
+            for (const ex& f : sorted_operands(e)) {
+                if (is_a<numeric>(f)) continue;
+                if (is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative()) {
+                    const Signed d = power_of(f.op(0), -ex_to<numeric>(f.op(1)));
+                    negative = negative != d.negative;
+                    denominator.push_back(d.reg);
+                } else {
+                    const Signed n = signed_value(f);
+                    negative = negative != n.negative;
+                    numerator.push_back(n.reg);
+                }
             }
-            auto product = [&](const exvector& v) {
-                std::uint32_t r = compile(v[0]);
-                for (std::size_t i = 1; i < v.size(); ++i) r = binary(OpCode::Mul, r, compile(v[i]));
+            auto product = [&](const std::vector<std::uint32_t>& v) {
+                std::uint32_t r = v[0];
+                for (std::size_t i = 1; i < v.size(); ++i) r = binary(OpCode::Mul, r, v[i]);
                 return r;
             };
             std::uint32_t r = numerator.empty() ? constant(1.0) : product(numerator);
             if (!denominator.empty()) r = binary(OpCode::Div, r, product(denominator));
-            return negate ? unary(OpCode::Neg, r) : r;
+            return {r, negative};
         }
         if (is_a<power>(e)) {
-            const ex base = e.op(0), expo = e.op(1);
+            const ex expo = e.op(1);
             if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_real()) {
                 const numeric n = ex_to<numeric>(expo);
-                if (n.is_integer()) {
-                    if (n.is_equal(-1)) return binary(OpCode::Div, constant(1.0), compile(base));
-                    return unary(OpCode::PowInt, compile(base), n.to_double());
+                if (n.is_negative()) {
+                    const Signed d = power_of(e.op(0), -n);
+                    return {binary(OpCode::Div, constant(1.0), d.reg), d.negative};
                 }
-                if (n.is_equal(numeric(1, 2))) return unary(OpCode::Sqrt, compile(base));
-                if (n.is_equal(numeric(-1, 2))) return binary(OpCode::Div, constant(1.0), unary(OpCode::Sqrt, compile(base)));
-                const ScopedDigits precision(ScopedDigits::for_double);
-                return unary(OpCode::Pow, compile(base), ex_to<numeric>(expo.evalf()).to_double());
+                return power_of(e.op(0), n);
             }
             // a^b = exp(b log a)
-            return unary(OpCode::Exp, binary(OpCode::Mul, compile(expo), unary(OpCode::Log, compile(base))));
+            return {unary(OpCode::Exp, binary(OpCode::Mul, compile(expo), unary(OpCode::Log, compile(e.op(0))))), false};
         }
         if (is_a<function>(e)) {
             const std::string name = ex_to<function>(e).get_name();
-            if (name == "sin") return unary(OpCode::Sin, compile(e.op(0)));
-            if (name == "cos") return unary(OpCode::Cos, compile(e.op(0)));
-            if (name == "exp") return unary(OpCode::Exp, compile(e.op(0)));
-            if (name == "log") return unary(OpCode::Log, compile(e.op(0)));
+            if (name == "sin") return {unary(OpCode::Sin, compile(e.op(0))), false};
+            if (name == "cos") return {unary(OpCode::Cos, compile(e.op(0))), false};
+            if (name == "exp") return {unary(OpCode::Exp, compile(e.op(0))), false};
+            if (name == "log") return {unary(OpCode::Log, compile(e.op(0))), false};
             if (name == "tan") {
                 const std::uint32_t a = compile(e.op(0));
-                return binary(OpCode::Div, unary(OpCode::Sin, a), unary(OpCode::Cos, a));
+                return {binary(OpCode::Div, unary(OpCode::Sin, a), unary(OpCode::Cos, a)), false};
             }
             throw ModelError("model '" + model_.name() + "': verify cannot evaluate the function " + name + "()");
         }
         throw ModelError("model '" + model_.name() + "': verify cannot evaluate " + canonical_string(e));
     }
 
+    // base^n for a positive real number n.
+    Signed power_of(const ex& base, const numeric& n) {
+        if (n.is_equal(1)) return signed_value(base);
+        if (n.is_integer()) {
+            const Signed b = signed_value(base);
+            return {unary(OpCode::PowInt, b.reg, n.to_double()), b.negative && n.is_odd()};
+        }
+        // A fractional power needs the base's true sign.
+        const std::uint32_t b = compile(base);
+        if (n.is_equal(numeric(1, 2))) return {unary(OpCode::Sqrt, b), false};
+        return {unary(OpCode::Pow, b, to_double(n)), false};
+    }
+
     Bytecode& code_;
-    std::map<ex, std::uint32_t, ex_is_less> memo_;
+    std::map<ex, Signed, ex_is_less> memo_;
+    std::map<ex, Text, ex_is_less> texts_;
+    std::map<std::tuple<int, std::uint32_t, std::uint32_t, std::uint64_t>, std::uint32_t> emitted_;
     const Model& model_;
 };
 
