@@ -18,6 +18,9 @@ foreach(case residual_point_a residual_point_b exact_values rings_agree parity r
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
+# verify --model, derive --numeric and radius of every gallery model, ten runs each, byte for byte.
+add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> 10)
+set_tests_properties(cli.model_determinism PROPERTIES TIMEOUT 600)
 add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
                                   ${PROJECT_SOURCE_DIR}/derivations/robots)
 set_tests_properties(cli.output_files PROPERTIES TIMEOUT 600)

@@ -9,9 +9,10 @@
 namespace bristlebot::cli {
 
 namespace {
+constexpr const char* kPaperPoint = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
 struct RadiusOptions {
     std::string order = "100";
-    std::string at = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
+    std::string at;
     std::string model = "bristlebot";
     std::string json;
     unsigned digits = 50;
@@ -23,8 +24,9 @@ struct RadiusOptions {
 Runner add_radius_command(CLI::App& app) {
     auto o = std::make_shared<RadiusOptions>();
     app.add_option("--order,-K", o->order, "Expansion order K (at least 22 for an even mean-velocity series; 100 settles the Pade poles of the bristle-bot to ~0.2%)")->default_str("100");
-    app.add_option("--at", o->at, "Parameter values NAME=VALUE,... (every parameter needs a value)")
-        ->default_str("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3");
+    app.add_option("--at", o->at,
+                   std::string("Parameter values NAME=VALUE,... (every parameter needs a value). Default if omitted: the "
+                               "model's example point; for the bristle-bot ") + kPaperPoint);
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
     app.add_option("--digits", o->digits, "Decimal digits of the CLN float ring the coefficients are derived in (0: complex double)")
         ->default_str("50");
@@ -34,7 +36,15 @@ Runner add_radius_command(CLI::App& app) {
     return [o]() {
         check_output_paths({{"--json", o->json}}, o->force);
         auto model = load_model(o->model);
-        const ParameterPoint point = ParameterPoint::parse(o->at.empty() ? model->example_point() : o->at, *model);
+        // Without --at: the model's `example` point (the bristle-bot declares none: the paper's point).
+        const std::string at = !o->at.empty()               ? o->at
+                               : !model->example_point().empty() ? model->example_point()
+                               : model->name() == "bristlebot"   ? std::string(kPaperPoint)
+                                                                 : std::string();
+        if (at.empty() && !model->parameters().empty())
+            throw UsageError("radius needs --at NAME=VALUE,... giving every parameter of model '" + model->name() +
+                             "' (it declares no example point)");
+        const ParameterPoint point = ParameterPoint::parse(at, *model);
         if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name() + "' (--at)");
         DerivationOptions opts;
         opts.order = parse_order(o->order);
