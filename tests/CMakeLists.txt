@@ -58,7 +58,7 @@ foreach(case residual routes_agree)
 endforeach()
 
 add_executable(check_routes check/check_routes.cpp)
-target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_emit)
+target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_app)
 foreach(case eps_fixed_symbolic eps_fixed_point time_shift_symbolic time_shift_point reversal_amplitudes)
   add_test(NAME routes.${case} COMMAND check_routes -tc=${case})
 endforeach()
@@ -71,7 +71,7 @@ endforeach()
 
 # Issue 4's ratio: one periodic orbit against one evaluation of the generated series.
 add_executable(bench_orbit_vs_series EXCLUDE_FROM_ALL bench/bench_orbit_vs_series.cpp)
-target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_numerics)
+target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_app)
 add_dependencies(benchmark bench_orbit_vs_series)
 add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_orbit_vs_series)
 # The emitter benchmark (tests/emit): generated code speed, emission times.

@@ -3,9 +3,9 @@
 #include "base/errors.h"
 #include "emit/json_writer.h"
 #include "model/model_library.h"
-#include "physical/robot_file.h"
-#include "physical/sweep.h"
-#include "verify/convergence.h"
+#include "app/bristlebot/robot_file.h"
+#include "app/bristlebot/sweep.h"
+#include "app/bristlebot/convergence.h"
 
 #include <filesystem>
 

@@ -26,6 +26,11 @@ Runner add_sweep_command(CLI::App& app);
 
 // Shared helpers.
 int parse_order(const std::string& text);
+// The parameter point of a command that needs every parameter numeric: --at
+// if given, else the model's `example` point, else (the paper's model, which
+// declares none) the paper's point; UsageError naming the command if the
+// model has parameters and none of these.
+std::string point_or_default(const std::string& at, const Model& model, const std::string& command);
 // A short printable excerpt of user input for an error message.
 std::string excerpt(const std::string& text);
 

@@ -1,4 +1,5 @@
 #include "cli/command.h"
+#include "app/bristlebot/convergence.h"
 #include "emit/output_file.h"
 
 #include <unistd.h>
@@ -13,6 +14,16 @@
 namespace bristlebot::cli {
 
 namespace fs = std::filesystem;
+
+std::string point_or_default(const std::string& at, const Model& model, const std::string& command) {
+    if (!at.empty()) return at;
+    if (!model.example_point().empty()) return model.example_point();
+    if (verify::is_paper_model(model)) return verify::kPaperPoint;
+    if (!model.parameters().empty())
+        throw UsageError(command + " needs --at NAME=VALUE,... giving every parameter of model '" + model.name() +
+                         "' (it declares no example point)");
+    return "";
+}
 
 int parse_order(const std::string& text) {
     // Beyond this a run is impractical even in double (time grows like K^3.4,

@@ -1,5 +1,6 @@
 // bristlebot radius: the radius of convergence in eta of the derived
 // series at a numeric parameter point (src/resum/radius_report.h).
+#include "app/bristlebot/convergence.h"
 #include "cli/command.h"
 #include "resum/pade.h"
 #include "resum/radius_report.h"
@@ -9,7 +10,7 @@
 namespace bristlebot::cli {
 
 namespace {
-constexpr const char* kPaperPoint = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
+using verify::kPaperPoint;
 struct RadiusOptions {
     std::string order = "100";
     std::string at;
@@ -36,15 +37,7 @@ Runner add_radius_command(CLI::App& app) {
     return [o]() {
         check_output_paths({{"--json", o->json}}, o->force);
         auto model = load_model(o->model);
-        // Without --at: the model's `example` point (the bristle-bot declares none: the paper's point).
-        const std::string at = !o->at.empty()               ? o->at
-                               : !model->example_point().empty() ? model->example_point()
-                               : model->name() == "bristlebot"   ? std::string(kPaperPoint)
-                                                                 : std::string();
-        if (at.empty() && !model->parameters().empty())
-            throw UsageError("radius needs --at NAME=VALUE,... giving every parameter of model '" + model->name() +
-                             "' (it declares no example point)");
-        const ParameterPoint point = ParameterPoint::parse(at, *model);
+        const ParameterPoint point = ParameterPoint::parse(point_or_default(o->at, *model, "radius"), *model);
         if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name() + "' (--at)");
         DerivationOptions opts;
         opts.order = parse_order(o->order);

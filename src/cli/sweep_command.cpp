@@ -3,9 +3,9 @@
 // integration of the dimensional model (src/physical/sweep.h).
 #include "cli/command.h"
 #include "physical/gnuplot.h"
-#include "physical/robot_file.h"
-#include "physical/sweep.h"
-#include "physical/sweep_plot.h"
+#include "app/bristlebot/robot_file.h"
+#include "app/bristlebot/sweep.h"
+#include "app/bristlebot/sweep_plot.h"
 
 #include <unistd.h>
 

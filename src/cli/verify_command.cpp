@@ -2,7 +2,7 @@
 // (src/verify/convergence.h); tables on stdout, optional JSON.
 #include "cli/command.h"
 #include "physical/gnuplot.h"
-#include "verify/convergence.h"
+#include "app/bristlebot/convergence.h"
 #include "verify/model_convergence.h"
 
 #include <cmath>
@@ -14,7 +14,7 @@ namespace bristlebot::cli {
 
 namespace {
 
-constexpr const char* kDefaultPoint = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
+constexpr const char* kDefaultPoint = verify::kPaperPoint;
 
 struct VerifyOptions {
     std::string order = "2";
@@ -120,12 +120,8 @@ Runner add_verify_command(CLI::App& app) {
         const std::vector<double> etas = parse_etas(o->eta);
         // The paper's bristle-bot also gets its hand-written systems (an
         // independent check of the model file, the forced system, the reversal).
-        const bool paper = model->name() == "bristlebot";
-        // Without --at: the bristle-bot's default point, else the model's `example` point.
-        const std::string at = !o->at.empty() ? o->at : paper ? std::string(kDefaultPoint) : model->example_point();
-        if (at.empty() && !model->parameters().empty())
-            throw UsageError("verify needs --at NAME=VALUE,... giving every parameter of model '" + model->name() +
-                             "' (it declares no example point)");
+        const bool paper = verify::is_paper_model(*model);
+        const std::string at = point_or_default(o->at, *model, "verify");
         if (!o->plot.empty() && !paper) throw UsageError("--plot is available for the bristle-bot model only");
         const ParameterPoint point = ParameterPoint::parse(at, *model);
         if (!point.all_numeric() && !(model->parameters().empty() && model->angles().empty()))

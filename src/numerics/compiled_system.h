@@ -21,7 +21,6 @@
 
 #include "numerics/bytecode.h"
 #include "numerics/dual.h"
-#include "numerics/ode_systems.h"
 #include "numerics/periodic_orbit.h"
 
 namespace bristlebot {

@@ -20,9 +20,10 @@
 #pragma GCC diagnostic pop
 
 #include "numerics/integrate.h"
-#include "numerics/ode_systems.h"
 
 namespace bristlebot {
+
+inline constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 struct ShootingOptions {
   IntegrationOptions integration;
@@ -52,6 +53,9 @@ struct PeriodicOrbit {
 
 // Throws NumericFailure if no orbit with residual <= residual_tol is found
 // within the iteration/period/step/wall-time budgets.
+// Defined in periodic_orbit_solver.h; instantiated for the compiled model
+// systems (compiled_system.h) here, and by app/bristlebot/ode_systems.cpp for
+// the paper's hand-written systems.
 template <class System>
 PeriodicOrbit<System::dim> find_periodic_orbit(const System& sys, const typename System::State& guess,
                                                const ShootingOptions& opt = {});
@@ -59,12 +63,5 @@ PeriodicOrbit<System::dim> find_periodic_orbit(const System& sys, const typename
 // Period mean of samples on a uniform periodic grid (the trapezoid rule, which
 // is spectrally accurate for smooth periodic integrands).
 double periodic_mean(const std::vector<double>& uniform_samples);
-
-extern template PeriodicOrbit<2> find_periodic_orbit(const NGivenSystem&, const NGivenSystem::State&,
-                                                     const ShootingOptions&);
-extern template PeriodicOrbit<3> find_periodic_orbit(const ForcedSystem&, const ForcedSystem::State&,
-                                                     const ShootingOptions&);
-extern template PeriodicOrbit<3> find_periodic_orbit(const DimensionalSystem&, const DimensionalSystem::State&,
-                                                     const ShootingOptions&);
 
 }  // namespace bristlebot

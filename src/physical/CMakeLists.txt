@@ -1,5 +1,6 @@
-# Physical robots in SI units: the normalized map, sweeps, gnuplot figures.
+# What any sweep or figure uses: rendering gnuplot scripts to SVG/PNG through
+# the one output writer, a progress bar. (The paper's physical robot and its
+# frequency sweeps are in src/app/bristlebot/.)
 bristlebot_stage(physical
-  SOURCES robot.cpp robot_file.cpp physical_series.cpp progress_bar.cpp sweep.cpp sweep_plot.cpp gnuplot.cpp
-  DEPENDS emit numerics
-  LINK Threads::Threads)
+  SOURCES progress_bar.cpp gnuplot.cpp
+  DEPENDS emit)

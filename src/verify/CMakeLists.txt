@@ -1,4 +1,4 @@
 # Series against direct integration: observed convergence orders.
 bristlebot_stage(verify
-  SOURCES convergence.cpp model_system.cpp model_convergence.cpp
+  SOURCES verdict.cpp model_system.cpp model_convergence.cpp
   DEPENDS check emit numerics)

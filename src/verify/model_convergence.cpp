@@ -16,21 +16,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double v, int prec = 4) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    return buf;
-}
-
-template <class F>
-auto in_context(const std::string& where, F f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const NumericFailure& e) {
-        throw NumericFailure(where + ": " + e.what());
-    }
-}
-
 // The highest harmonic of a series up to order K (at least 1).
 int highest_harmonic(const Derivation& d, const std::string& name, int order) {
     int k = 1;
@@ -51,14 +36,6 @@ std::pair<double, double> fourier(const std::vector<double>& x, const std::vecto
     return {a * scale, b * scale};
 }
 
-ShootingOptions loosened(ShootingOptions s, double factor) {
-    s.integration.abs_tol *= factor;
-    s.integration.rel_tol *= factor;
-    s.residual_tol *= factor;
-    s.samples = std::max<std::size_t>(s.samples / 4, 8);
-    return s;
-}
-
 }  // namespace
 
 ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,
@@ -67,12 +44,7 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     const bool parameterless = model->parameters().empty() && model->angles().empty();
     if (!point.all_numeric() && !parameterless)
         throw UsageError("verify needs a numeric value for every parameter (--at)");
-    if (opt.order < 0) throw UsageError("--order must be non-negative");
-    if (opt.etas.size() < 2) throw UsageError("verify needs at least two values of eta (--eta)");
-    for (double e : opt.etas)
-        if (!(e > 0) || !std::isfinite(e)) throw UsageError("every eta must be a positive number (got " + fmt(e) + ")");
-    for (std::size_t i = 0; i + 1 < opt.etas.size(); ++i)
-        if (!(opt.etas[i] > opt.etas[i + 1])) throw UsageError("--eta values must be strictly decreasing");
+    check_request(opt.order, opt.etas);
 
     const Model& m = *model;
     const int K = opt.order;
@@ -129,7 +101,7 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     CompiledOrbit smallest_orbit;
     for (std::size_t i = 0; i < opt.etas.size(); ++i) {
         const double eta = opt.etas[i];
-        const std::string where = "model '" + m.name() + "' at " + rep.small + "=" + fmt(eta);
+        const std::string where = "model '" + m.name() + "' at " + rep.small + "=" + short_number(eta);
         CompiledRhs rhs = system.instantiate(d, eta, K);
         std::vector<double> guess;
         for (const auto& s : system.state())
@@ -176,10 +148,7 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
         }
         OrbitRow orow{eta, o.spectral_radius, o.residual, o.newton_iterations};
         rep.orbits.push_back(orow);
-        rep.max_floquet = std::max(rep.max_floquet, o.spectral_radius);
-        if (!(o.spectral_radius < 1.0))
-            rep.failures.push_back("orbit at " + rep.small + "=" + fmt(eta) + ": max |Floquet multiplier| = " +
-                                   fmt(o.spectral_radius, 6) + " >= 1");
+        rep.judge_floquet("orbit at " + rep.small + "=" + short_number(eta), o.spectral_radius);
         if (i + 1 == opt.etas.size()) {
             smallest = std::move(rhs);
             smallest_orbit = o;
@@ -206,10 +175,8 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
             e.below_floor.push_back(!(e.error[i] > rep.floor));
             double order = kNaN;
             if (i > 0 && !e.below_floor[i] && !e.below_floor[i - 1]) {
-                order = std::log(e.error[i - 1] / e.error[i]) / std::log(opt.etas[i - 1] / opt.etas[i]);
-                if (!(order >= need))
-                    rep.failures.push_back(e.quantity + ": observed order " + fmt(order) + " < " + fmt(need) + " (" +
-                                           rep.small + " " + fmt(opt.etas[i - 1]) + " -> " + fmt(opt.etas[i]) + ")");
+                order = observed_order(e.error[i - 1], e.error[i], opt.etas[i - 1], opt.etas[i]);
+                rep.judge_order(e.quantity, order, need, eta_range(rep.small, opt.etas[i - 1], opt.etas[i]));
             }
             e.order.push_back(order);
         }
@@ -249,9 +216,7 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
     for (const auto& o : r.orbits)
         j["orbits"].push_back({{"eta", o.eta}, {"max_floquet", o.floquet}, {"residual", o.residual},
                                {"newton_iterations", o.newton_iterations}});
-    j["max_floquet"] = r.max_floquet;
-    j["ok"] = r.ok();
-    j["failures"] = r.failures;
+    add_verdict(j, r);
     return j;
 }
 
@@ -266,14 +231,14 @@ std::string format_tables(const ModelConvergenceReport& r) {
     os << "verify     model '" << r.model << "' (its own equations, integrated), order K = " << r.order << " at "
        << r.point << "\n";
     os << "           solved for " << join(r.solved_for) << "; state (" << join(r.state) << "); "
-       << r.program_size << " instructions; integration tol " << fmt(r.tolerance, 1) << "\n";
+       << r.program_size << " instructions; integration tol " << short_number(r.tolerance, 1) << "\n";
     os << "\n|x - x_K|: max over the orbit and per harmonic k (|c_k - c_k,K|), observed order in parentheses"
        << " (predicted " << r.predicted << ", pass if >= " << r.predicted - r.slack << "; * = below the round-off floor "
-       << fmt(r.floor, 3) << ", not judged)\n";
+       << short_number(r.floor, 3) << ", not judged)\n";
     std::snprintf(buf, sizeof buf, "%-14s", "quantity");
     os << buf;
     for (double e : r.etas) {
-        std::snprintf(buf, sizeof buf, " %19s", (r.small + "=" + fmt(e)).c_str());
+        std::snprintf(buf, sizeof buf, " %19s", (r.small + "=" + short_number(e)).c_str());
         os << buf;
     }
     os << "\n";
@@ -281,7 +246,7 @@ std::string format_tables(const ModelConvergenceReport& r) {
         std::snprintf(buf, sizeof buf, "%-14s", e.quantity.c_str());
         os << buf;
         for (std::size_t i = 0; i < e.error.size(); ++i) {
-            std::string cell = fmt(e.error[i], 4);
+            std::string cell = short_number(e.error[i], 4);
             char tmp[64];
             std::snprintf(tmp, sizeof tmp, "%.3e%s", e.error[i], e.below_floor[i] ? "*" : "");
             cell = tmp;
@@ -302,14 +267,10 @@ std::string format_tables(const ModelConvergenceReport& r) {
         }
     }
     os << "\norbits: max |Floquet multiplier| ";
-    for (const auto& o : r.orbits) os << fmt(o.floquet, 6) << " ";
+    for (const auto& o : r.orbits) os << short_number(o.floquet, 6) << " ";
     os << "; integration check at the smallest " << r.small << ": |orbit(tol) - orbit(100 tol)| = "
-       << fmt(r.tolerance_check, 3) << "\n";
-    if (r.ok()) {
-        os << "verify     passed\n";
-    } else {
-        for (const auto& f : r.failures) os << "FAILED     " << f << "\n";
-    }
+       << short_number(r.tolerance_check, 3) << "\n";
+    os << verdict_lines(r);
     return os.str();
 }
 

@@ -22,6 +22,7 @@
 
 #include "engine/derivation.h"
 #include "numerics/periodic_orbit.h"
+#include "verify/verdict.h"
 #include "verify/verify_settings.h"
 
 #include <nlohmann/json.hpp>
@@ -54,7 +55,7 @@ struct OrbitRow {
     int newton_iterations = 0;
 };
 
-struct ModelConvergenceReport {
+struct ModelConvergenceReport : Verdict {
     std::string model, point, small;
     int order = 0;
     double predicted = 0, tolerance = 0, slack = 0.3;
@@ -66,9 +67,6 @@ struct ModelConvergenceReport {
     std::vector<double> mean_measured, mean_series;  // the velocity mean, if declared
     double tolerance_check = 0;   // max |orbit(tol) - orbit(100 tol)| at the smallest eta
     double floor = 0;             // errors below it are not judged
-    double max_floquet = 0;
-    std::vector<std::string> failures;
-    bool ok() const { return failures.empty(); }
 };
 
 ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,

@@ -6,7 +6,7 @@
 // series: the mean velocity sum_j eta^j <w_j>, one sample (theta, w) at a
 // tau, and the 256 samples of a period that the orbit's sampled pass gives.
 #include "bristlebot_order4.h"
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
 
 #include <algorithm>
 #include <chrono>

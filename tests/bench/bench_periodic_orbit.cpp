@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
 
 using namespace bristlebot;
 

@@ -7,7 +7,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "check_util.h"
 
-#include "engine/route_correspondence.h"
+#include "app/bristlebot/route_correspondence.h"
 #include "series/scoped_digits.h"
 
 #include <chrono>

@@ -62,7 +62,7 @@ add_test(NAME emit_cpp_generated COMMAND test_generated)
 # The generated code against the integrated periodic orbit (issue 16):
 # `ctest -L generated_vs_integration` runs exactly these.
 add_executable(test_generated_vs_integration test_generated_vs_integration.cpp)
-target_link_libraries(test_generated_vs_integration PRIVATE bristlebot_generated bristlebot_numerics)
+target_link_libraries(test_generated_vs_integration PRIVATE bristlebot_generated bristlebot_app)
 foreach(K 2 4 6)
   add_test(NAME emit_generated_vs_integration_order${K} COMMAND test_generated_vs_integration -tc=bristlebot_order${K})
   set_tests_properties(emit_generated_vs_integration_order${K} PROPERTIES LABELS generated_vs_integration TIMEOUT 120)

@@ -16,7 +16,7 @@
 #include "bristlebot_order2.h"
 #include "bristlebot_order4.h"
 #include "bristlebot_order6.h"
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 
 #include "base/errors.h"
 #include "numerics/compiled_system.h"
-#include "numerics/ode_systems.h"
+#include "app/bristlebot/ode_systems.h"
 #include "numerics/periodic_orbit.h"
 #include "numerics/variational.h"
 #include "verify/model_convergence.h"

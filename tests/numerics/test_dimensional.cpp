@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "check.h"
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
 
 using namespace bristlebot;
 using testing::Checker;

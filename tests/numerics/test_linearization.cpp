@@ -7,7 +7,7 @@
 
 #include "check.h"
 #include "numerics/integrate.h"
-#include "numerics/ode_systems.h"
+#include "app/bristlebot/ode_systems.h"
 #include "numerics/variational.h"
 #include "paper_formulas.h"
 

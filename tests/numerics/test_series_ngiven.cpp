@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "check.h"
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
 #include "paper_formulas.h"
 
 using namespace bristlebot;

@@ -1,6 +1,6 @@
 # Physical robots, sweeps and plots (src/physical, `bristlebot sweep`).
 add_executable(test_physical test_physical.cpp)
-target_link_libraries(test_physical PRIVATE bristlebot_physical)
+target_link_libraries(test_physical PRIVATE bristlebot_app)
 target_compile_definitions(test_physical PRIVATE ROBOTS_DIR="${PROJECT_SOURCE_DIR}/derivations/robots"
                                                  DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations")
 foreach(case mapping speed_toothbrush speed_lab reversal_toothbrush reversal_lab)

@@ -8,10 +8,10 @@
 // s). Along it, the mean-speed error of the series through r0^K is predicted
 // O(s^(K+2)) (mean(w) is even in r0) and the reversal error O(s^4) with
 // delta_2, O(s^6) with delta_4. Each case prints what it verifies.
-#include "numerics/physical_map.h"
-#include "physical/physical_series.h"
-#include "physical/robot_file.h"
-#include "physical/sweep.h"
+#include "app/bristlebot/physical_map.h"
+#include "app/bristlebot/physical_series.h"
+#include "app/bristlebot/robot_file.h"
+#include "app/bristlebot/sweep.h"
 
 #include <cmath>
 #include <cstdio>

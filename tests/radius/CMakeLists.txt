@@ -1,6 +1,6 @@
 # Radius of convergence and Pade resummation (src/resum, `bristlebot radius`).
 add_executable(test_radius test_radius.cpp)
-target_link_libraries(test_radius PRIVATE bristlebot_resum bristlebot_numerics)
+target_link_libraries(test_radius PRIVATE bristlebot_resum bristlebot_app)
 foreach(case known_radius bristlebot)
   add_test(NAME radius.${case} COMMAND test_radius -tc=${case})
   set_tests_properties(radius.${case} PROPERTIES TIMEOUT 60)
@@ -9,4 +9,4 @@ add_test(NAME radius.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_radius.sh $<TAR
 set_tests_properties(radius.cli PROPERTIES TIMEOUT 60)
 # Data of the figure in docs/radius.md: `cmake --build B --target radius_figure`.
 add_executable(radius_figure EXCLUDE_FROM_ALL radius_figure.cpp)
-target_link_libraries(radius_figure PRIVATE bristlebot_resum bristlebot_numerics)
+target_link_libraries(radius_figure PRIVATE bristlebot_resum bristlebot_app)

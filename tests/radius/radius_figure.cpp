@@ -11,7 +11,7 @@
 // orbit with n > 0 exists (the feet leave the ground).
 // Usage: radius_figure OUT.dat
 #include "engine/derivation.h"
-#include "numerics/ode_systems.h"
+#include "app/bristlebot/ode_systems.h"
 #include "numerics/periodic_orbit.h"
 #include "resum/pade.h"
 #include "resum/radius_report.h"

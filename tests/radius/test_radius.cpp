@@ -13,7 +13,7 @@
 #include <doctest/doctest.h>
 
 #include "engine/derivation.h"
-#include "numerics/ode_systems.h"
+#include "app/bristlebot/ode_systems.h"
 #include "numerics/periodic_orbit.h"
 #include "resum/pade.h"
 #include "resum/radius_report.h"

@@ -1,7 +1,7 @@
 # Series vs direct integration (src/verify, `bristlebot verify`). Each case
 # takes well under a second (engine in exact arithmetic, one orbit ~0.2-1 ms).
 add_executable(verify_test_convergence test_convergence.cpp)
-target_link_libraries(verify_test_convergence PRIVATE bristlebot_verify)
+target_link_libraries(verify_test_convergence PRIVATE bristlebot_app)
 foreach(K 1 2 3 4 6)
   add_test(NAME verify_order_${K} COMMAND verify_test_convergence ${K} reversal)
   set_tests_properties(verify_order_${K} PROPERTIES TIMEOUT 60)

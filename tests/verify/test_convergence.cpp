@@ -5,7 +5,7 @@
 // frequency. Usage: test_convergence K [reversal]
 // Every check prints PASS/FAIL with its numbers; exit status = failures > 0.
 #include "model/model_library.h"
-#include "verify/convergence.h"
+#include "app/bristlebot/convergence.h"
 
 #include <cmath>
 #include <cstdio>

@@ -4,7 +4,7 @@
 // vertical line (and the simulated sign change, if any, as a second one).
 #pragma once
 
-#include "physical/sweep.h"
+#include "app/bristlebot/sweep.h"
 
 #include <string>
 

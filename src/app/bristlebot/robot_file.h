@@ -6,7 +6,7 @@
 // Overrides are NAME=VALUE,... in the same SI units, with alpha_deg= or alpha_rad=.
 #pragma once
 
-#include "physical/robot.h"
+#include "app/bristlebot/robot.h"
 
 #include <string>
 

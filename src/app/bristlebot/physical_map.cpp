@@ -1,4 +1,4 @@
-#include "numerics/physical_map.h"
+#include "app/bristlebot/physical_map.h"
 
 #include <cmath>
 #include <sstream>

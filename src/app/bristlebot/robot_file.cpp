@@ -1,4 +1,4 @@
-#include "physical/robot_file.h"
+#include "app/bristlebot/robot_file.h"
 
 #include "model/parameter_point.h"  // UsageError
 

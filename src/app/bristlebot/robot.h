@@ -6,7 +6,7 @@
 // robot_at() fixes Omega and gives the numerics' PhysicalParams.
 #pragma once
 
-#include "numerics/physical_map.h"
+#include "app/bristlebot/physical_map.h"
 
 #include <map>
 #include <string>

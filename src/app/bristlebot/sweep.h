@@ -11,7 +11,7 @@
 // point index, so the output does not depend on the scheduling.
 #pragma once
 
-#include "physical/physical_series.h"
+#include "app/bristlebot/physical_series.h"
 
 #include <functional>
 #include <string>

@@ -1,4 +1,4 @@
-#include "physical/physical_series.h"
+#include "app/bristlebot/physical_series.h"
 
 #include "model/parameter_point.h"
 #include "numerics/numeric_failure.h"

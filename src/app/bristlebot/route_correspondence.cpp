@@ -1,4 +1,4 @@
-#include "engine/route_correspondence.h"
+#include "app/bristlebot/route_correspondence.h"
 
 #include <stdexcept>
 

@@ -1,8 +1,8 @@
-#include "physical/sweep.h"
+#include "app/bristlebot/sweep.h"
 
 #include "model/parameter_point.h"  // UsageError
 #include "numerics/numeric_failure.h"
-#include "numerics/periodic_orbit.h"
+#include "app/bristlebot/ode_systems.h"
 #include "physical/progress_bar.h"
 
 #include <boost/math/tools/roots.hpp>

@@ -1,9 +1,10 @@
-#include "numerics/ode_systems.h"
+#include "app/bristlebot/ode_systems.h"
 
 #include <cmath>
 #include <sstream>
 
 #include "numerics/numeric_failure.h"
+#include "numerics/periodic_orbit_solver.h"
 
 namespace bristlebot {
 
@@ -69,5 +70,12 @@ std::array<double, 3> forced_rest_state(const NormalizedParams& p) {
   }
   return {theta, 0.0, 0.0};
 }
+
+template PeriodicOrbit<2> find_periodic_orbit(const NGivenSystem&, const NGivenSystem::State&,
+                                              const ShootingOptions&);
+template PeriodicOrbit<3> find_periodic_orbit(const ForcedSystem&, const ForcedSystem::State&,
+                                              const ShootingOptions&);
+template PeriodicOrbit<3> find_periodic_orbit(const DimensionalSystem&, const DimensionalSystem::State&,
+                                              const ShootingOptions&);
 
 }  // namespace bristlebot

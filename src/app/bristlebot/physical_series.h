@@ -20,7 +20,7 @@
 #pragma once
 
 #include "engine/derivation.h"
-#include "physical/robot.h"
+#include "app/bristlebot/robot.h"
 
 #include <memory>
 #include <vector>

@@ -16,11 +16,10 @@
 #include <functional>
 #include <string>
 
-#include "numerics/physical_map.h"
+#include "app/bristlebot/physical_map.h"
+#include "numerics/periodic_orbit.h"
 
 namespace bristlebot {
-
-inline constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 // Leg-geometry factors relative to the rest angle:
 //   S = sin(alpha + eps theta)/sin(alpha),  C = cos(alpha + eps theta)/cos(alpha),
@@ -162,5 +161,13 @@ class DimensionalSystem {
 // Rest state of the unforced normalized model: theta = S(theta), y = w = 0
 // (theta = 1 exactly when eps = 0).
 std::array<double, 3> forced_rest_state(const NormalizedParams& p);
+
+// The shooting solver (numerics/periodic_orbit.h) for these systems, instantiated in ode_systems.cpp.
+extern template PeriodicOrbit<2> find_periodic_orbit(const NGivenSystem&, const NGivenSystem::State&,
+                                                     const ShootingOptions&);
+extern template PeriodicOrbit<3> find_periodic_orbit(const ForcedSystem&, const ForcedSystem::State&,
+                                                     const ShootingOptions&);
+extern template PeriodicOrbit<3> find_periodic_orbit(const DimensionalSystem&, const DimensionalSystem::State&,
+                                                     const ShootingOptions&);
 
 }  // namespace bristlebot

@@ -25,6 +25,7 @@
 
 #include "engine/derivation.h"
 #include "numerics/periodic_orbit.h"
+#include "verify/verdict.h"
 #include "verify/verify_settings.h"
 
 #include <nlohmann/json.hpp>
@@ -71,7 +72,7 @@ struct ReversalRow {
     int evaluations = 0;            // orbits solved by the root finder
 };
 
-struct ConvergenceReport {
+struct ConvergenceReport : Verdict {
     std::string point;  // "xi=2, lambda=1/2, ..."
     double xi = 0, lambda = 0, omega = 0, tan_alpha = 0, c = 0;
     int order = 0;
@@ -91,11 +92,17 @@ struct ConvergenceReport {
     double reversal_predicted = 0;
     std::vector<double> delta;  // delta_p values used
 
-    double max_floquet = 0;
-    std::vector<std::string> failures;  // empty <=> ok
-    std::vector<std::string> exact;     // slopes not judged: errors at round-off (judge_slope)
-    bool ok() const { return failures.empty(); }
 };
+
+// The paper's parameter point (xi = 2, lambda = 1/2 so omega = 2, tan alpha =
+// 3/4, c = 1/3): what verify and radius take for the bristle-bot model, which
+// declares no example point (derive keeps it symbolic), when --at is omitted.
+inline constexpr const char* kPaperPoint = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
+
+// True for the paper's tuned bristle-bot (derivations/bristlebot.model), the
+// model the hand-written systems are written for: verify runs them as an
+// independent check beside the model file's own equations.
+bool is_paper_model(const Model& model);
 
 ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,
                                   const ConvergenceOptions& options);

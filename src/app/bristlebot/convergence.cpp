@@ -1,11 +1,12 @@
-#include "verify/convergence.h"
+#include "app/bristlebot/convergence.h"
 
 #include <cln/float.h>
 #include <cln/rational.h>
 #include <cln/dfloat.h>
 
 #include "emit/json_writer.h"
-#include "numerics/numeric_failure.h"
+#include "app/bristlebot/ode_systems.h"
+#include "verify/verdict.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
 
@@ -82,54 +83,16 @@ double power_sum(const std::vector<double>& coeff, double eta, int order) {
     return v;
 }
 
-double slope(double e0, double e1, double eta0, double eta1) {
-    if (!(e0 > 0) || !(e1 > 0)) return kNaN;
-    return std::log(e0 / e1) / std::log(eta0 / eta1);
-}
-
 double min_on_grid(const TrigPoly& p, int samples = 4096) {
     double m = std::numeric_limits<double>::infinity();
     for (int i = 0; i < samples; ++i) m = std::min(m, p(kTwoPi * i / samples));
     return m;
 }
 
-std::string fmt(double v, int prec = 4) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    return buf;
-}
-
-// The pass rule of one observed order. When the errors at both ends of the
-// slope are at the integration's round-off (at most 100 times its
-// tolerance, e.g. order 0, or a series exact at this point) the slope
-// measures noise, not the series: the order is reported as exact at this
-// tolerance instead of as a failed slope.
-void judge_slope(ConvergenceReport& rep, const std::string& what, double prev_err, double err, double observed, double need,
-                 const std::string& range) {
-    const double round_off = 100 * rep.tolerance;
-    if (prev_err <= round_off && err <= round_off) {
-        rep.exact.push_back(what + ": errors " + fmt(prev_err, 3) + ", " + fmt(err, 3) + " (" + range +
-                            ") at round-off: exact at this tolerance");
-        return;
-    }
-    if (!(observed >= need))
-        rep.failures.push_back(what + ": observed order " + fmt(observed) + " < " + fmt(need) + " (" + range + ")");
-}
-
 const GiNaC::realsymbol& symbol(const Model& m, const std::string& name) {
     const GiNaC::realsymbol* s = m.parameter_symbol(name);
     if (!s) throw UsageError("model '" + m.name() + "' has no parameter '" + name + "' (verify needs the bristle-bot model)");
     return *s;
-}
-
-// 100x looser tolerances on a 4x coarser grid (the sampled pass stops at every
-// grid point, which would otherwise cap the step and hide the tolerance).
-ShootingOptions loosened(ShootingOptions s, double factor) {
-    s.integration.abs_tol *= factor;
-    s.integration.rel_tol *= factor;
-    s.residual_tol *= factor;
-    s.samples = std::max<std::size_t>(s.samples / 4, 8);
-    return s;
 }
 
 // Max difference on the common grid points (b's grid is a sub-grid of a's).
@@ -142,27 +105,14 @@ double sample_distance(const PeriodicOrbit<N>& a, const PeriodicOrbit<N>& b) {
     return d;
 }
 
-// Runs f; a NumericFailure gets the verification context prefixed.
-template <class F>
-auto in_context(const std::string& where, F f) -> decltype(f()) {
-    try {
-        return f();
-    } catch (const NumericFailure& e) {
-        throw NumericFailure(where + ": " + e.what());
-    }
-}
-
 }  // namespace
+
+bool is_paper_model(const Model& model) { return model.name() == "bristlebot"; }
 
 ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,
                                   const ConvergenceOptions& opt) {
     if (!point.all_numeric()) throw UsageError("verify needs a numeric value for every parameter (--at)");
-    if (opt.order < 0) throw UsageError("--order must be non-negative");
-    if (opt.etas.size() < 2) throw UsageError("verify needs at least two values of eta (--eta)");
-    for (double e : opt.etas)
-        if (!(e > 0) || !std::isfinite(e)) throw UsageError("every eta must be a positive number (got " + fmt(e) + ")");
-    for (std::size_t i = 0; i + 1 < opt.etas.size(); ++i)
-        if (!(opt.etas[i] > opt.etas[i + 1])) throw UsageError("--eta values must be strictly decreasing");
+    check_request(opt.order, opt.etas);
 
     const Model& m = *model;
     const int K = opt.order;
@@ -204,11 +154,11 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     for (const auto& e : d.mean_velocity) mean_w.push_back(value(e));
     for (const auto& e : d.forcing_amplitude) r.push_back(value(e));
 
-    auto floquet_check = [&](double radius, const std::string& what) {
-        rep.max_floquet = std::max(rep.max_floquet, radius);
-        if (!(radius < 1.0)) rep.failures.push_back(what + ": max |Floquet multiplier| = " + fmt(radius, 6) + " >= 1");
-    };
     const double need = K + 1 - opt.slack;
+    // Errors at both ends of a slope at the integration's round-off (at most
+    // 100 times its tolerance, e.g. order 0, or a series exact at this point):
+    // the slope measures noise, reported as exact at this tolerance.
+    const double round_off = 100 * rep.tolerance;
 
     // 1. n-given system with the truncated tuned ansatz.
     if (opt.ngiven) {
@@ -217,9 +167,9 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             const double eta = opt.etas[i];
             const TrigPoly n = truncate(n_s, eta, K), th = truncate(theta_s, eta, K), w = truncate(w_s, eta, K);
             const NormalizedParams p{rep.xi, rep.lambda, rep.omega, alpha, rep.c * eta * eta};
-            const NGivenSystem sys = in_context("n-given system at eta=" + fmt(eta) + " (tuned n through eta^" + std::to_string(K) + ")",
+            const NGivenSystem sys = in_context("n-given system at eta=" + short_number(eta) + " (tuned n through eta^" + std::to_string(K) + ")",
                                                 [&] { return NGivenSystem(p, n); });
-            const auto o = in_context("n-given system at eta=" + fmt(eta),
+            const auto o = in_context("n-given system at eta=" + short_number(eta),
                                       [&] { return find_periodic_orbit(sys, {th(0.0), w(0.0)}, opt.shooting); });
             NGivenRow row;
             row.eta = eta;
@@ -233,13 +183,13 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             row.order_theta = row.order_w = kNaN;
             if (i > 0) {
                 const auto& prev = rep.ngiven.back();
-                row.order_theta = slope(prev.err_theta, row.err_theta, prev.eta, eta);
-                row.order_w = slope(prev.err_w, row.err_w, prev.eta, eta);
-                const std::string range = "eta " + fmt(prev.eta) + " -> " + fmt(eta);
-                judge_slope(rep, "n-given theta", prev.err_theta, row.err_theta, row.order_theta, need, range);
-                judge_slope(rep, "n-given w", prev.err_w, row.err_w, row.order_w, need, range);
+                row.order_theta = observed_order(prev.err_theta, row.err_theta, prev.eta, eta);
+                row.order_w = observed_order(prev.err_w, row.err_w, prev.eta, eta);
+                const std::string range = eta_range("eta", prev.eta, eta);
+                rep.judge_slope("n-given theta", prev.err_theta, row.err_theta, row.order_theta, need, range, round_off);
+                rep.judge_slope("n-given w", prev.err_w, row.err_w, row.order_w, need, range, round_off);
             }
-            floquet_check(row.floquet, "n-given orbit at eta=" + fmt(eta));
+            rep.judge_floquet("n-given orbit at eta=" + short_number(eta), row.floquet);
             rep.ngiven.push_back(row);
             if (opt.tolerance_check && i + 1 == opt.etas.size()) {
                 const auto loose = find_periodic_orbit(sys, o.q, loosened(opt.shooting, 100.0));
@@ -263,7 +213,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             const TrigPoly f = truncate(f_s, eta, K), th = truncate(theta_s, eta, K), w = truncate(w_s, eta, K);
             const double A = f.a.size() > 1 ? f.a[1] : 0.0, B = f.b.size() > 1 ? f.b[1] : 0.0;
             const double tau0 = -std::atan2(A, B);
-            const auto o = in_context("forced system at eta=" + fmt(eta) + ", r0=" + fmt(row.r0, 10), [&] {
+            const auto o = in_context("forced system at eta=" + short_number(eta) + ", r0=" + short_number(row.r0, 10), [&] {
                 return find_periodic_orbit(sys, {th(tau0), th.derivative(tau0), w(tau0)}, opt.shooting);
             });
             row.mean_measured = o.mean[2];
@@ -274,10 +224,10 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             row.order = kNaN;
             if (i > 0) {
                 const auto& prev = rep.forced.back();
-                row.order = slope(prev.err, row.err, prev.eta, eta);
-                judge_slope(rep, "forced mean(w)", prev.err, row.err, row.order, need, "eta " + fmt(prev.eta) + " -> " + fmt(eta));
+                row.order = observed_order(prev.err, row.err, prev.eta, eta);
+                rep.judge_slope("forced mean(w)", prev.err, row.err, row.order, need, eta_range("eta", prev.eta, eta), round_off);
             }
-            floquet_check(row.floquet, "forced orbit at eta=" + fmt(eta));
+            rep.judge_floquet("forced orbit at eta=" + short_number(eta), row.floquet);
             rep.forced.push_back(row);
             if (opt.tolerance_check && i + 1 == opt.etas.size()) {
                 const auto loose = find_periodic_orbit(sys, o.q, loosened(opt.shooting, 100.0));
@@ -335,11 +285,11 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 const NumericSeries ns = n_at(omega);
                 const TrigPoly n = truncate(ns, eta, ropt.order);
                 const NormalizedParams p{lam * omega * omega, lam, omega, alpha_r, cc * eta * eta};
-                const std::string where = "reversal search at eta=" + fmt(eta) + ", omega=" + fmt(omega, 12);
+                const std::string where = "reversal search at eta=" + short_number(eta) + ", omega=" + short_number(omega, 12);
                 const NGivenSystem sys = in_context(where, [&] { return NGivenSystem(p, n); });
                 const auto o = in_context(where, [&] { return find_periodic_orbit(sys, {1.0, 0.0}, opt.shooting); });
                 last_floquet = o.spectral_radius();
-                floquet_check(last_floquet, "reversal orbit at eta=" + fmt(eta) + ", omega=" + fmt(omega, 10));
+                rep.judge_floquet("reversal orbit at eta=" + short_number(eta) + ", omega=" + short_number(omega, 10), last_floquet);
                 return o.mean[1];
             };
             row.omega_series = power_sum(rep.delta, eta, int(rep.delta.size()) - 1);
@@ -353,7 +303,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 fhi = mean_w_at(hi);
                 bracketed = (flo <= 0) != (fhi <= 0);
                 if (!bracketed && lo <= 0.5 && hi >= 2.0)
-                    throw NumericFailure("mean(w) does not change sign for omega in [0.5, 2] at eta=" + fmt(eta) + " (" +
+                    throw NumericFailure("mean(w) does not change sign for omega in [0.5, 2] at eta=" + short_number(eta) + " (" +
                                          spec.str() + ")");
             }
             std::uintmax_t iters = 100;
@@ -367,13 +317,13 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             row.order = kNaN;
             if (i > 0) {
                 const auto& prev = rep.reversal.back();
-                row.order = slope(prev.err, row.err, prev.eta, eta);
-                judge_slope(rep, "reversal omega", prev.err, row.err, row.order, rep.reversal_predicted - opt.slack,
-                            "eta " + fmt(prev.eta) + " -> " + fmt(eta));
+                row.order = observed_order(prev.err, row.err, prev.eta, eta);
+                rep.judge_slope("reversal omega", prev.err, row.err, row.order, rep.reversal_predicted - opt.slack,
+                                eta_range("eta", prev.eta, eta), round_off);
             }
             if (eta <= 0.05 && !(row.err < 0.1 * row.leading_correction))
-                rep.failures.push_back("reversal omega at eta=" + fmt(eta) + ": error " + fmt(row.err) +
-                                       " not far below the leading correction " + fmt(row.leading_correction));
+                rep.failures.push_back("reversal omega at eta=" + short_number(eta) + ": error " + short_number(row.err) +
+                                       " not far below the leading correction " + short_number(row.leading_correction));
             rep.reversal.push_back(row);
         }
     }
@@ -385,14 +335,14 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     if (opt.tolerance_check && !rep.ngiven.empty()) {
         const double smallest = std::min(rep.ngiven.back().err_theta, rep.ngiven.back().err_w);
         if (!(rep.ngiven_tolerance_check < smallest))
-            rep.failures.push_back("n-given: integration error estimate " + fmt(rep.ngiven_tolerance_check / 100) +
-                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + fmt(smallest));
+            rep.failures.push_back("n-given: integration error estimate " + short_number(rep.ngiven_tolerance_check / 100) +
+                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
     }
     if (opt.tolerance_check && !rep.forced.empty()) {
         const double smallest = rep.forced.back().err;
         if (!(rep.forced_tolerance_check < smallest))
-            rep.failures.push_back("forced: integration error estimate " + fmt(rep.forced_tolerance_check / 100) +
-                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + fmt(smallest));
+            rep.failures.push_back("forced: integration error estimate " + short_number(rep.forced_tolerance_check / 100) +
+                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
     }
     return rep;
 }
@@ -436,17 +386,14 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
                                  {"err", x.err}, {"order", json_number(x.order)}, {"leading_correction", x.leading_correction},
                                  {"max_floquet", x.floquet}});
     }
-    j["max_floquet"] = r.max_floquet;
-    j["ok"] = r.ok();
-    if (!r.exact.empty()) j["exact_at_tolerance"] = r.exact;
-    j["failures"] = r.failures;
+    add_verdict(j, r);
     return j;
 }
 
 std::string format_tables(const ConvergenceReport& r) {
     std::ostringstream os;
     char buf[512];
-    auto ord = [](double v) { return std::isnan(v) ? std::string("     -") : fmt(v, 4); };
+    auto ord = [](double v) { return std::isnan(v) ? std::string("     -") : short_number(v, 4); };
     os << "verify     order K = " << r.order << " at " << r.point << "\n";
     std::snprintf(buf, sizeof buf, "           xi=%.10g lambda=%.10g omega=%.10g tan_alpha=%.10g c=%.10g, eps = c eta^2; "
                                    "integration tol %.0e\n", r.xi, r.lambda, r.omega, r.tan_alpha, r.c, r.tolerance);
@@ -462,7 +409,7 @@ std::string format_tables(const ConvergenceReport& r) {
                           ord(x.order_theta).c_str(), x.err_w, ord(x.order_w).c_str(), x.floquet, x.min_n);
             os << buf;
         }
-        os << "  integration check at the smallest eta: |orbit(tol) - orbit(100 tol)| = " << fmt(r.ngiven_tolerance_check, 3)
+        os << "  integration check at the smallest eta: |orbit(tol) - orbit(100 tol)| = " << short_number(r.ngiven_tolerance_check, 3)
            << " (error of the tol run ~ 1/100 of it)\n";
     }
     if (!r.forced.empty()) {
@@ -476,14 +423,14 @@ std::string format_tables(const ConvergenceReport& r) {
                           x.mean_series, x.err, ord(x.order).c_str(), x.floquet);
             os << buf;
         }
-        os << "  integration check at the smallest eta: |mean(tol) - mean(100 tol)| = " << fmt(r.forced_tolerance_check, 3)
+        os << "  integration check at the smallest eta: |mean(tol) - mean(100 tol)| = " << short_number(r.forced_tolerance_check, 3)
            << " (error of the tol run ~ 1/100 of it)\n";
     }
     if (!r.reversal.empty()) {
         os << "\nreversal, xi = lambda omega^2, n-given system with the tuned n through eta^" << r.reversal_order
            << "; root of mean(w) in omega vs sum_p eta^p delta_p (";
         for (std::size_t p = 0; p < r.delta.size(); ++p)
-            if (r.delta[p] != 0) os << (p ? ", " : "") << "delta_" << p << "=" << fmt(r.delta[p], 10);
+            if (r.delta[p] != 0) os << (p ? ", " : "") << "delta_" << p << "=" << short_number(r.delta[p], 10);
         os << "; predicted order " << r.reversal_predicted << ")\n";
         std::snprintf(buf, sizeof buf, "%8s %18s %18s %12s %8s %12s %10s\n", "eta", "omega (root)", "omega (series)",
                       "error", "order", "eta^2 d2", "|Floquet|");
@@ -494,13 +441,8 @@ std::string format_tables(const ConvergenceReport& r) {
             os << buf;
         }
     }
-    os << "\nmax |Floquet multiplier| over all orbits: " << fmt(r.max_floquet, 6) << "\n";
-    for (const auto& e : r.exact) os << "exact      " << e << "\n";
-    if (r.ok()) {
-        os << "verify     passed\n";
-    } else {
-        for (const auto& f : r.failures) os << "FAILED     " << f << "\n";
-    }
+    os << "\nmax |Floquet multiplier| over all orbits: " << short_number(r.max_floquet, 6) << "\n";
+    os << verdict_lines(r);
     return os.str();
 }
 

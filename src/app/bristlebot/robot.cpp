@@ -1,4 +1,4 @@
-#include "physical/robot.h"
+#include "app/bristlebot/robot.h"
 
 #include "model/parameter_point.h"  // UsageError
 

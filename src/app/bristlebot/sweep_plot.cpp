@@ -1,4 +1,4 @@
-#include "physical/sweep_plot.h"
+#include "app/bristlebot/sweep_plot.h"
 
 #include <cmath>
 #include <cstdio>
