@@ -21,6 +21,8 @@ add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cl
 # verify --model, derive --numeric and radius of every gallery model, ten runs each, byte for byte.
 add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> 10)
 set_tests_properties(cli.model_determinism PROPERTIES TIMEOUT 600)
+# A constant irrational at the point (sqrt(a) at a = 2): exact rings refuse in one line, --numeric and verify work.
+add_test(NAME cli.irrational_constants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/irrational_constants.sh $<TARGET_FILE:bristlebot>)
 add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
                                   ${PROJECT_SOURCE_DIR}/derivations/robots)
 set_tests_properties(cli.output_files PROPERTIES TIMEOUT 600)

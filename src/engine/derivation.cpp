@@ -1,4 +1,5 @@
 #include "engine/derivation.h"
+#include "series/irrational_constant.h"
 
 #include "series/scoped_digits.h"
 
@@ -250,7 +251,8 @@ bool rational_point(const Model& m, const ParameterPoint& pt) {
 
 }  // namespace
 
-Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options) {
+namespace {
+Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Derivation d;
     d.model = model;
@@ -303,6 +305,16 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
     }
     d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;
+}
+}  // namespace
+
+Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options) {
+    try {
+        return derive_in_rings(model, point, options);
+    } catch (const IrrationalConstant& e) {
+        throw IrrationalConstant("model '" + model->name() + "': " + e.what() +
+                                 "; the exact coefficient rings need rational constants (derive --numeric works in floating point)");
+    }
 }
 
 namespace {

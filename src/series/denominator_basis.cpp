@@ -1,5 +1,7 @@
 #include "series/denominator_basis.h"
 #include "base/errors.h"
+#include "model/canonical_print.h"
+#include "series/irrational_constant.h"
 
 #include <stdexcept>
 
@@ -74,7 +76,9 @@ ex DenominatorBasis::factorize(const ex& p, std::vector<unsigned>& exponents) {
         if (is_a<GiNaC::power>(term) && is_a<numeric>(term.op(1))) {
             base = term.op(0);
             const numeric n = ex_to<numeric>(term.op(1));
-            if (!n.is_pos_integer()) throw ModelError("non-integer power in a denominator");
+            if (!n.is_pos_integer())
+                throw IrrationalConstant("the constant 1/" + canonical_string(term) +
+                                         " is not a rational function of the parameters");
             e = n.to_long();
         }
         if (is_a<numeric>(base)) {

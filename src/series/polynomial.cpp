@@ -1,5 +1,8 @@
 #include "series/polynomial.h"
 
+#include "model/canonical_print.h"
+#include "series/irrational_constant.h"
+
 #include "base/errors.h"
 
 #include <stdexcept>
@@ -100,7 +103,8 @@ Polynomial Polynomial::from_ex(const ex& e, VariableSet& vars, Polynomial* imag)
             if (is_a<power>(f)) {
                 base = f.op(0);
                 if (!is_a<numeric>(f.op(1)) || !ex_to<numeric>(f.op(1)).is_pos_integer())
-                    throw ModelError("not a polynomial: negative or fractional power");
+                    throw IrrationalConstant("the constant " + canonical_string(f) +
+                                             " is not a rational function of the parameters");
                 p = ex_to<numeric>(f.op(1)).to_long();
             }
             if (!is_a<symbol>(base) && !is_a<function>(base) && !is_a<constant>(base))

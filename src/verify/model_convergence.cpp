@@ -1,6 +1,8 @@
 #include "verify/model_convergence.h"
 
 #include "emit/json_writer.h"
+#include "series/irrational_constant.h"
+#include "series/scoped_digits.h"
 #include "numerics/compiled_system.h"
 #include "verify/model_system.h"
 
@@ -52,7 +54,18 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     DerivationOptions dopt;
     dopt.order = K;
     dopt.reversal = false;
-    const Derivation d = derive(model, point, dopt);
+    // A constant the exact rings cannot hold (sqrt(2) at a rational point):
+    // the series in CLN floats of 40 digits instead, which the comparison,
+    // done in doubles, cannot tell from the exact one.
+    const Derivation d = [&] {
+        try {
+            return derive(model, point, dopt);
+        } catch (const IrrationalConstant&) {
+            dopt.ring = RingKind::Float;
+            dopt.digits = ScopedDigits::for_double;
+            return derive(model, point, dopt);
+        }
+    }();
 
     ModelConvergenceReport rep;
     rep.model = m.name();
