@@ -18,6 +18,11 @@ foreach(case residual_point_a residual_point_b exact_values rings_agree parity r
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
+# verify --model, derive --numeric and radius of every gallery model, ten runs each, byte for byte.
+add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> 10)
+set_tests_properties(cli.model_determinism PROPERTIES TIMEOUT 600)
+# A constant irrational at the point (sqrt(a) at a = 2): exact rings refuse in one line, --numeric and verify work.
+add_test(NAME cli.irrational_constants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/irrational_constants.sh $<TARGET_FILE:bristlebot>)
 add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
                                   ${PROJECT_SOURCE_DIR}/derivations/robots)
 set_tests_properties(cli.output_files PROPERTIES TIMEOUT 600)
@@ -55,7 +60,7 @@ foreach(case residual routes_agree)
 endforeach()
 
 add_executable(check_routes check/check_routes.cpp)
-target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_emit)
+target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_app)
 foreach(case eps_fixed_symbolic eps_fixed_point time_shift_symbolic time_shift_point reversal_amplitudes)
   add_test(NAME routes.${case} COMMAND check_routes -tc=${case})
 endforeach()
@@ -68,7 +73,7 @@ endforeach()
 
 # Issue 4's ratio: one periodic orbit against one evaluation of the generated series.
 add_executable(bench_orbit_vs_series EXCLUDE_FROM_ALL bench/bench_orbit_vs_series.cpp)
-target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_numerics)
+target_link_libraries(bench_orbit_vs_series PRIVATE bristlebot_generated bristlebot_app)
 add_dependencies(benchmark bench_orbit_vs_series)
 add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_orbit_vs_series)
 # The emitter benchmark (tests/emit): generated code speed, emission times.
