@@ -7,13 +7,14 @@
 # With a second binary (the code before the FLINT rings) both run in the
 # same minutes, alternately, each command REPEATS times (median reported).
 # Usage: bench_rings.sh NEW_BINARY [OLD_BINARY]
-# Environment: MAX_SYMBOLIC (8), MAX_POINT (64), REPEATS (3), OLD_MAX_SYMBOLIC (6),
-#              OLD_MAX_POINT_REVERSAL (16), TIMEOUT seconds per run (900).
+# Environment: MAX_SYMBOLIC (8), MAX_POINT (64), MAX_POINT_REVERSAL (32), REPEATS (3),
+#              OLD_MAX_SYMBOLIC (6), OLD_MAX_POINT_REVERSAL (16), TIMEOUT seconds per run (900).
 set -u
 new=$1
 old=${2:-}
 max_symbolic=${MAX_SYMBOLIC:-8}
 max_point=${MAX_POINT:-64}
+max_point_reversal=${MAX_POINT_REVERSAL:-32}
 repeats=${REPEATS:-3}
 old_max_symbolic=${OLD_MAX_SYMBOLIC:-6}
 old_max_point_reversal=${OLD_MAX_POINT_REVERSAL:-16}
@@ -54,12 +55,13 @@ echo "columns: wall s, user s, peak RSS MiB, terms of the numerator of mean(w_K)
 for K in 2 4 6 8 10; do
     [ "$K" -le "$max_symbolic" ] || continue
     allow=$([ "$K" -le "$old_max_symbolic" ] && echo 1 || echo 0)
-    row "symbolic K=$K --no-reversal" "$allow" --order "$K" --no-reversal
+    row "symbolic K=$K --no-reversal" "$allow" --order "$K" --no-reversal --yes
 done
-for K in 16 32 64; do
+for K in 16 24 32 64; do
     [ "$K" -le "$max_point" ] || continue
-    row "point K=$K --no-reversal" 1 --order "$K" --no-reversal --at "$point"
+    row "point K=$K --no-reversal" 1 --order "$K" --no-reversal --at "$point" --yes
+    [ "$K" -le "$max_point_reversal" ] || continue
     allow=$([ "$K" -le "$old_max_point_reversal" ] && echo 1 || echo 0)
-    row "point K=$K with reversal" "$allow" --order "$K" --at "$point"
+    row "point K=$K with reversal" "$allow" --order "$K" --at "$point" --yes
 done
 row "numeric K=200" 1 --order 200 --numeric --at xi=2,lambda=1/2,tan_alpha=3/4,c=1/3
