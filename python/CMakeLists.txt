@@ -24,7 +24,7 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/bristlebot)
 pybind11_add_module(bristlebot_python NO_EXTRAS src/module.cpp src/adapters.cpp)
 set_target_properties(bristlebot_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir}
                       CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
-target_link_libraries(bristlebot_python PRIVATE bristlebot_verify bristlebot_physical)
+target_link_libraries(bristlebot_python PRIVATE bristlebot_verify bristlebot_physical bristlebot_warnings)
 
 set(python_sources __init__.py)
 foreach(f ${python_sources})

@@ -8,7 +8,9 @@ execute_process(COMMAND "${BRISTLEBOT}" export --model bristlebot --order 4 --cp
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "bristlebot export failed (${rc})")
 endif()
-execute_process(COMMAND "${CXX}" -std=c++17 -O2 -I "${WORK}/gen" "${SOURCE}/robot_speed.cpp" "${WORK}/gen/bristlebot_order4.cpp"
+# At the project's warning level, as errors: the exported code compiles cleanly in a user's build.
+execute_process(COMMAND "${CXX}" -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wshadow -Werror -I "${WORK}/gen"
+                        "${SOURCE}/robot_speed.cpp" "${WORK}/gen/bristlebot_order4.cpp"
                         -o "${WORK}/robot_speed" RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "compiling the example against the exported code failed:\n${err}")

@@ -521,26 +521,29 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
       << "struct Monomial {\n    double hi, lo;\n    unsigned char e[" << tables.max_vars << "];\n};\n"
       << "inline dd dd_mul(dd a, dd b) {\n"
       << "    const double p = a.hi * b.hi;\n"
-      << "    return quick_two_sum(p, product_error(a.hi, b.hi, p) + (a.hi * b.lo + a.lo * b.hi));\n}\n"
-      << "// The powers x_v^k are built once per call (as far as the terms need\n"
-      << "// them), so each term costs one double-double product per variable.\n"
-      << "double polynomial_dd(const Monomial* m, std::size_t n, const double* x) {\n"
-      << "    dd power[" << tables.max_vars << "][" << tables.max_exponent + 1 << "];\n"
-      << "    int built[" << tables.max_vars << "];\n"
-      << "    for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }\n"
-      << "    dd s{0.0, 0.0};\n"
-      << "    for (std::size_t i = 0; i < n; ++i) {\n"
-      << "        dd t{m[i].hi, m[i].lo};\n"
-      << "        for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) {\n"
-      << "            const int e = m[i].e[v];\n"
-      << "            if (e == 0) continue;\n"
-      << "            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], x[v]);\n"
-      << "            t = dd_mul(t, power[v][e]);\n"
-      << "        }\n"
-      << "        s = dd_add(s, t);\n"
-      << "    }\n"
-      << "    return s.hi + s.lo;\n}\n\n"
-      << tables.text.str() << "}  // namespace\n\n"
+      << "    return quick_two_sum(p, product_error(a.hi, b.hi, p) + (a.hi * b.lo + a.lo * b.hi));\n}\n";
+    // The fallback only where a polynomial has a table (none when every
+    // coefficient is a number): no unused function in the generated code.
+    if (tables.count > 0)
+        s << "// The powers x_v^k are built once per call (as far as the terms need\n"
+          << "// them), so each term costs one double-double product per variable.\n"
+          << "double polynomial_dd(const Monomial* m, std::size_t n, const double* x) {\n"
+          << "    dd power[" << tables.max_vars << "][" << tables.max_exponent + 1 << "];\n"
+          << "    int built[" << tables.max_vars << "];\n"
+          << "    for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }\n"
+          << "    dd s{0.0, 0.0};\n"
+          << "    for (std::size_t i = 0; i < n; ++i) {\n"
+          << "        dd t{m[i].hi, m[i].lo};\n"
+          << "        for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) {\n"
+          << "            const int e = m[i].e[v];\n"
+          << "            if (e == 0) continue;\n"
+          << "            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], x[v]);\n"
+          << "            t = dd_mul(t, power[v][e]);\n"
+          << "        }\n"
+          << "        s = dd_add(s, t);\n"
+          << "    }\n"
+          << "    return s.hi + s.lo;\n}\n";
+    s << "\n" << tables.text.str() << "}  // namespace\n\n"
       << "bool set_parameter(Parameters& p, const char* name, double value) {\n";
     for (const auto& sym : syms)
         s << "    if (std::strcmp(name, \"" << sym.name << "\") == 0) { p." << sym.name << " = value; return true; }\n";
@@ -559,7 +562,7 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     s << "double mean_velocity(int j, const Parameters& p) {\n";
     for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
         s << "    if (j == " << j << ") return mean_velocity_" << j << "(p);\n";
-    s << "    (void)p;\n    return 0.0;\n}\n\n";
+    s << (d.mean_velocity.empty() ? "    (void)p; (void)j;\n" : "    (void)p;\n") << "    return 0.0;\n}\n\n";
     s << "Coefficients coefficients(const Parameters& p) {\n    Coefficients c;\n";
     for (const auto& name : d.series_names) {
         const auto& orders = d.series.at(name);
@@ -608,7 +611,7 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     for (int j = static_cast<int>(d.mean_velocity.size()) - 1; j >= 0; --j)
         s << "    total = total * eta + " << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
           << ";\n";
-    s << "    (void)p;\n    return total;\n}\n\n";
+    s << (d.mean_velocity.empty() ? "    (void)p; (void)eta;\n" : "    (void)p;\n") << "    return total;\n}\n\n";
     s << "const Entry entries[] = {\n";
     for (const auto& [name, e] : entries) {
         s << "    {\"" << name << "\", &" << name << ", \"" << canonical_string(e) << "\"},\n";

@@ -265,7 +265,10 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
             try {
                 run(ExactRing(values), d, options);
             } catch (const NotRationalAtPoint&) {
-                d = Derivation{model, point, options.order};
+                d = Derivation();  // what the exact run filled in is discarded
+                d.model = model;
+                d.point = point;
+                d.order = options.order;
                 d.ring = "symbolic";
                 run(SymbolicRing(values), d, options);
             }

@@ -22,6 +22,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace bristlebot {
@@ -43,6 +44,7 @@ enum class NodeOp {
 };
 
 struct GraphNode {
+    explicit GraphNode(NodeOp o, std::vector<int> a = {}, GiNaC::ex v = 0) : op(o), args(std::move(a)), value(std::move(v)) {}
     NodeOp op;
     std::vector<int> args;
     GiNaC::ex value = 0;   // Constant, Scale; Pow1p: the exponent

@@ -57,12 +57,6 @@ std::string quote(const std::string& text) {
     return "'" + out + "'";
 }
 
-std::string str(const ex& e) {
-    std::ostringstream s;
-    s << e;
-    return s.str();
-}
-
 struct Statement {
     int line = 0;
     std::string keyword, rest;  // the first word, the rest (trimmed)
@@ -267,7 +261,7 @@ private:
             c.expect("=");
             const std::string text = c.rest();
             declare_name(n, s.line, k == "let" ? "abbreviation" : k == "output" ? "output" : "function");
-            if (k == "let") lets_[n] = Let{s.line, text};
+            if (k == "let") lets_[n] = Let{s.line, text, 0, ex()};
             if (k == "unknown" || k == "ansatz") {
                 FunctionDecl f;
                 f.name = n;

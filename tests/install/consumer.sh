@@ -15,7 +15,10 @@ for f in lib/cmake/bristlebot/bristlebotConfig.cmake lib/pkgconfig/bristlebot.pc
   [ -e "$tmp/prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 [ ! -e "$tmp/prefix/include/bristlebot/cli" ] || { echo "FAIL: CLI headers installed"; exit 1; }
-cmake -S "$src/examples/cpp" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The example compiles without a warning at the project's level (-Werror; the
+# installed headers are a package's, included as system headers).
+cmake -S "$src/examples/cpp" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS="${CXXFLAGS:-} -Wall -Wextra -Wpedantic -Wshadow -Werror" >/dev/null
 cmake --build "$tmp/consumer" >/dev/null
 at="xi=2,lambda=1/2,tan_alpha=3/4,c=1/3"
 "$tmp/consumer/mean_velocity" "$at" > "$tmp/library.txt"
