@@ -2,7 +2,11 @@
 # (tests/cli), and the benchmarks (tests/bench, target `benchmark`).
 # Tests read the model and robot files of the source tree.
 add_compile_definitions(BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations")
-link_libraries(bristlebot_warnings)
+# Every test target: the project's warnings (-Werror in CI), doctest
+# (doctest-dev, the C++ test framework), and tests/support/ (shared checks).
+find_package(doctest REQUIRED)
+link_libraries(bristlebot_warnings doctest::doctest)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 add_test(NAME architecture.layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 add_executable(check_paper check/check_paper.cpp)

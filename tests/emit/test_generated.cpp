@@ -1,6 +1,10 @@
 // Every generated function against the engine's exact value (CLN, 30
 // digits) at three rational parameter points; relative error < 1e-13
-// (absolute for exact zeros). Also the truncated reconstructions.
+// (absolute for exact zeros). Also the truncated reconstructions. One
+// doctest case per generated order; a failed value is printed with 17 digits.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
 #include "emit/cpp_code.h"
 
 #include "bristlebot_order2.h"
@@ -21,9 +25,6 @@ using namespace bristlebot;
 using GiNaC::ex;
 
 namespace {
-
-int failures = 0;
-double worst = 0;
 
 const std::vector<std::map<std::string, GiNaC::numeric>> points = {
     {{"xi", {2}}, {"lambda", {1, 2}}, {"omega", {2}}, {"c", {1, 3}}, {"tan_alpha", {3, 4}}},
@@ -53,11 +54,8 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
     opts.order = order;
     const Derivation d = derive(model, ParameterPoint::parse(at, *model), opts);
     const auto expected = cpp_entries(d);
-    if (expected.size() != count) {
-        std::printf("FAIL order %d: %zu generated entries, engine has %zu\n", order, count, expected.size());
-        ++failures;
-        return;
-    }
+    REQUIRE_MESSAGE(expected.size() == count, "order " << order << ": " << count << " generated entries, engine has " << expected.size());
+    double worst = 0;
     for (const auto& point : points) {
         Params p;
         GiNaC::exmap subs;
@@ -69,8 +67,7 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
         }
         for (std::size_t i = 0; i < count; ++i) {
             if (expected[i].first != entries[i].name) {
-                std::printf("FAIL order %d: entry %zu is %s, expected %s\n", order, i, entries[i].name, expected[i].first.c_str());
-                ++failures;
+                FAIL_CHECK("order " << order << ": entry " << i << " is " << entries[i].name << ", expected " << expected[i].first);
                 continue;
             }
             const double want = exact_value(d, expected[i].second, subs);
@@ -78,8 +75,9 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
             const double err = want == 0 ? std::fabs(got) : std::fabs(got - want) / std::fabs(want);
             worst = std::max(worst, err);
             if (!close(got, want, 1e-13)) {
-                std::printf("FAIL order %d %s: generated %.17g exact %.17g (error %.3g)\n", order, entries[i].name, got, want, err);
-                ++failures;
+                char line[200];
+                std::snprintf(line, sizeof line, "order %d %s: generated %.17g exact %.17g (error %.3g)", order, entries[i].name, got, want, err);
+                FAIL_CHECK(line);
             }
         }
         // Reconstruction of theta and its derivative at eta = 1/10, tau = 7/10.
@@ -95,25 +93,27 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
             }
         const double want = exact_value(d, sum, subs), dwant = exact_value(d, dsum, subs);
         const double got = theta(c, 0.1, 0.7), dgot = theta_dot(c, 0.1, 0.7);
-        if (!close(got, want, 1e-13) || !close(dgot, dwant, 1e-12)) {
-            std::printf("FAIL order %d theta(eta, tau): %.17g vs %.17g, theta_dot %.17g vs %.17g\n", order, got, want, dgot, dwant);
-            ++failures;
-        }
+        char line[200];
+        std::snprintf(line, sizeof line, "order %d theta(eta, tau): %.17g vs %.17g, theta_dot %.17g vs %.17g", order, got, want, dgot, dwant);
+        CHECK_MESSAGE((close(got, want, 1e-13) && close(dgot, dwant, 1e-12)), line);
     }
-    std::printf("order %d%s: %zu functions checked at %zu points\n", order, at.empty() ? " (symbolic)" : (" at " + at).c_str(),
-                count, points.size());
+    std::printf("order %d%s: %zu functions checked at %zu points, worst relative error %.3g\n", order,
+                at.empty() ? " (symbolic)" : (" at " + at).c_str(), count, points.size(), worst);
 }
 
 }  // namespace
 
-int main() {
-    namespace g = bristlebot::generated;
+namespace g = bristlebot::generated;
+
+TEST_CASE("bristlebot_order2") {
     check<g::bristlebot_order2::Parameters>(2, "", g::bristlebot_order2::entries, g::bristlebot_order2::entry_count, g::bristlebot_order2::set_parameter,
                                  g::bristlebot_order2::coefficients, g::bristlebot_order2::theta, g::bristlebot_order2::theta_dot);
+}
+TEST_CASE("bristlebot_order4") {
     check<g::bristlebot_order4::Parameters>(4, "", g::bristlebot_order4::entries, g::bristlebot_order4::entry_count, g::bristlebot_order4::set_parameter,
                                  g::bristlebot_order4::coefficients, g::bristlebot_order4::theta, g::bristlebot_order4::theta_dot);
+}
+TEST_CASE("bristlebot_order6") {
     check<g::bristlebot_order6::Parameters>(6, BRISTLEBOT_ORDER6_AT, g::bristlebot_order6::entries, g::bristlebot_order6::entry_count, g::bristlebot_order6::set_parameter,
                                  g::bristlebot_order6::coefficients, g::bristlebot_order6::theta, g::bristlebot_order6::theta_dot);
-    std::printf("worst relative error %.3g; %d failures\n", worst, failures);
-    return failures ? 1 : 0;
 }

@@ -2,9 +2,8 @@
 # docs/models.md): closed forms, the bristle-bot against the hand-written
 # systems, observed orders of every gallery model; and the generated C++ of
 # every gallery model against direct integration (label generated_vs_integration).
-find_package(doctest REQUIRED)
 add_executable(gallery_tests test_gallery.cpp)
-target_link_libraries(gallery_tests PRIVATE bristlebot_verify doctest::doctest)
+target_link_libraries(gallery_tests PRIVATE bristlebot_verify)
 foreach(case duffing_closed_form modulated_pole_closed_form shaken_floor_is_the_forced_bristlebot
              bristlebot_model_file_matches_ngiven_system bristlebot_forced_model_file_matches_forced_system
              orders_duffing orders_duffing_odd orders_shaken_floor orders_bristlebot_transverse orders_twoleg

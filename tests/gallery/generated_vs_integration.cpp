@@ -6,10 +6,13 @@
 // integrated orbit. The error is O(eta^5): each observed order must be
 // >= 5 - 0.3 (verify's rule), with errors below the round-off floor
 // (1e-11 of the size of the unknown) reported and not judged. Prints the
-// table; exit status 1 on a failed order.
+// table; one doctest case (the model's name), each judged order an assertion.
 //
 // Compiled once per model with GENERATED_HEADER, GALLERY_MODEL, GALLERY_AT,
 // GALLERY_UNKNOWNS (U(x) U(y) ...), GALLERY_HAS_VELOCITY and GALLERY_ETA_SCALE.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
 #include GENERATED_HEADER
 
 #include "numerics/compiled_system.h"
@@ -18,7 +21,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,7 +42,7 @@ const Unknown unknowns[] = {GALLERY_UNKNOWNS};
 
 }  // namespace
 
-int main() try {
+TEST_CASE(GALLERY_MODEL) {
     const int K = gen::order;
     std::vector<double> etas = {0.2, 0.1, 0.05, 0.025};
     for (double& eta : etas) eta *= GALLERY_ETA_SCALE;
@@ -90,7 +92,6 @@ int main() try {
     }
 
     const double floor = 1e-11 * scale, need = K + 1 - 0.3;
-    int failures = 0;
     std::printf("generated C++ (%s, order %d at %s) vs the integrated orbit; observed order in parentheses,\n"
                 "pass if >= %.1f; * = below the round-off floor %.1e (not judged)\n%-16s",
                 GALLERY_MODEL, K, GALLERY_AT, need, floor, "quantity");
@@ -111,19 +112,12 @@ int main() try {
                 const double order = std::log(col.error[i - 1] / col.error[i]) / std::log(etas[i - 1] / etas[i]);
                 std::snprintf(cell + n, sizeof cell - std::size_t(n), " (%.2f)", order);
                 ++judged;
-                if (!(order >= need)) ++failures;
+                CHECK_MESSAGE(order >= need, col.name << ", eta " << etas[i - 1] << " -> " << etas[i] << ": observed order "
+                                                      << order << ", need >= " << need);
             }
             std::printf(" %18s", cell);
         }
         std::printf("\n");
-        if (judged < 2) {
-            std::printf("FAILED: %s has fewer than two observed orders above the floor\n", col.name.c_str());
-            ++failures;
-        }
+        CHECK_MESSAGE(judged >= 2, col.name << " has fewer than two observed orders above the floor");
     }
-    std::printf(failures ? "FAILED (%d)\n" : "passed\n", failures);
-    return failures ? 1 : 0;
-} catch (const std::exception& e) {
-    std::fprintf(stderr, "generated_vs_integration: %s\n", e.what());
-    return 2;
 }

@@ -8,6 +8,9 @@
 // s). Along it, the mean-speed error of the series through r0^K is predicted
 // O(s^(K+2)) (mean(w) is even in r0) and the reversal error O(s^4) with
 // delta_2, O(s^6) with delta_4. Each case prints what it verifies.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include "support/checks.h"
+
 #include "numerics/physical_map.h"
 #include "physical/physical_series.h"
 #include "physical/robot_file.h"
@@ -24,11 +27,8 @@ using namespace bristlebot::physical;
 
 namespace {
 
-int failures = 0;
-void check(bool ok, const std::string& what) {
-    std::printf("  %s: %s\n", ok ? "ok  " : "FAIL", what.c_str());
-    if (!ok) ++failures;
-}
+using bristlebot::testing::check;
+
 std::string num(double v) {
     char b[40];
     std::snprintf(b, sizeof b, "%.4g", v);
@@ -182,19 +182,11 @@ void reversal(const std::string& name) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    const std::string which = argc > 1 ? argv[1] : "";
-    try {
-        if (which == "mapping") mapping();
-        else if (which == "speed_toothbrush") { speed("toothbrush"); physical_robot_agreement(); }
-        else if (which == "speed_lab") speed("lab_robot");
-        else if (which == "reversal_toothbrush") reversal("toothbrush");
-        else if (which == "reversal_lab") reversal("lab_robot");
-        else { std::fprintf(stderr, "unknown case '%s'\n", which.c_str()); return 2; }
-    } catch (const std::exception& e) {
-        std::printf("  FAIL: exception: %s\n", e.what());
-        return 1;
-    }
-    std::printf("%s\n", failures ? "FAILED" : "passed");
-    return failures ? 1 : 0;
+TEST_CASE("mapping") { mapping(); }
+TEST_CASE("speed_toothbrush") {
+    speed("toothbrush");
+    physical_robot_agreement();
 }
+TEST_CASE("speed_lab") { speed("lab_robot"); }
+TEST_CASE("reversal_toothbrush") { reversal("toothbrush"); }
+TEST_CASE("reversal_lab") { reversal("lab_robot"); }
