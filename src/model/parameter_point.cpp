@@ -1,5 +1,8 @@
 #include "model/parameter_point.h"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -77,6 +80,16 @@ numeric parse_exact_number(const std::string& text, const std::string& what) {
     return negative ? -v : v;
 }
 
+numeric exact_decimal(double v, const std::string& what) {
+    if (!std::isfinite(v)) throw UsageError("value for " + what + " is not a finite number");
+    char buf[40];
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
+    return parse_exact_number(buf, what);
+}
+
 namespace {
 std::string str(const ex& e) {
     std::ostringstream s;
@@ -99,8 +112,7 @@ bool ParameterPoint::has(const std::string& name) const {
 }
 
 ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model) {
-    ParameterPoint pt;
-    if (spec.empty()) return pt;
+    if (spec.empty()) return ParameterPoint();
     std::map<std::string, numeric> given;
     std::stringstream in(spec);
     std::string item;
@@ -112,6 +124,18 @@ ParameterPoint ParameterPoint::parse(const std::string& spec, const Model& model
         if (given.count(name)) throw UsageError("parameter '" + shown(name) + "' given twice");
         given[name] = parse_exact_number(text, name);
     }
+    return from_values(given, model);
+}
+
+ParameterPoint ParameterPoint::from_doubles(const std::map<std::string, double>& values, const Model& model) {
+    std::map<std::string, numeric> exact;
+    for (const auto& [name, v] : values) exact[name] = exact_decimal(v, name);
+    return from_values(exact, model);
+}
+
+ParameterPoint ParameterPoint::from_values(const std::map<std::string, numeric>& given, const Model& model) {
+    ParameterPoint pt;
+    if (given.empty()) return pt;
     for (const auto& [name, v] : given) {
         bool known = false;
         for (const auto& p : model.parameters())

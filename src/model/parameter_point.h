@@ -6,6 +6,11 @@
 // An angle may be given directly (radians) or through its tangent; the
 // derivation then keeps the tangent as a symbol and only the decimal
 // values use tan(angle).
+//
+// A point is built from text (parse, the --at syntax) or from values
+// (from_values: name -> exact rational; from_doubles: name -> double), with
+// the same names, checks and derived parameters: code that has numbers
+// passes them as numbers, never formatted into a string and parsed again.
 #pragma once
 
 #include "model/model.h"
@@ -14,6 +19,7 @@
 
 #include "base/errors.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,7 +34,15 @@ struct ParameterEntry {
 class ParameterPoint {
 public:
     ParameterPoint() = default;
+    // "NAME=VALUE,..." (--at); each VALUE as parse_exact_number reads it.
     static ParameterPoint parse(const std::string& spec, const Model& model);
+    // Exact values by name: a parameter of the model, an angle (radians) or
+    // an angle's tangent; UsageError for an unknown name or a value out of
+    // range, as for parse.
+    static ParameterPoint from_values(const std::map<std::string, GiNaC::numeric>& values, const Model& model);
+    // Doubles by name, each read as exact_decimal(value) (0.1 is 1/10, as if
+    // typed), then as from_values.
+    static ParameterPoint from_doubles(const std::map<std::string, double>& values, const Model& model);
 
     // Exact substitutions symbol -> value for the derivation.
     const GiNaC::exmap& substitutions() const { return exact_; }
@@ -48,5 +62,10 @@ private:
 
 // An exact rational from "3/2", "-1/3", "0.25", "1e-3"; UsageError otherwise.
 GiNaC::numeric parse_exact_number(const std::string& text, const std::string& what);
+
+// The shortest decimal (at most 17 significant digits) that reads back as v,
+// as an exact rational: exact_decimal(0.1) = 1/10, the value a user typing
+// v would mean. UsageError (naming `what`) if v is not finite.
+GiNaC::numeric exact_decimal(double v, const std::string& what);
 
 }  // namespace bristlebot

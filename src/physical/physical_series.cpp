@@ -13,8 +13,7 @@ namespace bristlebot::physical {
 
 namespace {
 
-// Shortest decimal that reads back as the same double: the engine then sees
-// exactly the robot's value (decimals are parsed as exact rationals).
+// Shortest decimal that reads back as the same double (for messages).
 std::string decimal(double v) {
     char buf[40];
     for (int digits = 15; digits <= 17; ++digits) {
@@ -25,10 +24,10 @@ std::string decimal(double v) {
 }
 
 // The simplest fraction p/q within relative distance rel of v (continued
-// fraction convergents). The exact reversal run's cost grows with the size
-// of its rational inputs; a 17-digit decimal makes it ~2x slower than a
+// fraction convergents), exact. The exact reversal run's cost grows with the
+// size of its rational inputs; a 17-digit decimal makes it ~2x slower than a
 // convergent with the same accuracy in double.
-std::string nearby_fraction(double v, double rel) {
+GiNaC::numeric nearby_fraction(double v, double rel, const std::string& what) {
     const double x = std::fabs(v);
     long long p0 = 0, q0 = 1, p1 = 1, q1 = 0;  // convergents p_{k-1}/q_{k-1}, p_k/q_k
     double r = x;
@@ -41,8 +40,9 @@ std::string nearby_fraction(double v, double rel) {
         if (std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) <= rel * x || r == a) break;
         r = 1.0 / (r - a);
     }
-    if (q1 == 0 || std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) > rel * x) return decimal(v);
-    return (v < 0 ? "-" : "") + std::to_string(p1) + "/" + std::to_string(q1);
+    if (q1 == 0 || std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) > rel * x) return exact_decimal(v, what);
+    const GiNaC::numeric f = GiNaC::numeric(static_cast<long>(p1)) / GiNaC::numeric(static_cast<long>(q1));
+    return v < 0 ? -f : f;
 }
 
 double min_over_period(const Derivation& d, const std::string& name, double s) {
@@ -100,9 +100,10 @@ SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const 
         if (!std::isfinite(v) || !(v > 0))
             throw NumericFailure("at f = " + decimal(Omega / (2 * M_PI)) + " Hz the normalized parameter " + what + " = " +
                                  decimal(v) + " is not a finite positive number: check the robot's quantities");
-    const std::string spec = "lambda=" + decimal(s.normalized.lambda) + ",omega=" + decimal(s.normalized.omega) +
-                             ",tan_alpha=" + decimal(std::tan(p.alpha)) + ",c=" + decimal(s.c);
-    const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
+    // Each double as the shortest decimal that reads back as it (exact_decimal).
+    const ParameterPoint point = ParameterPoint::from_doubles(
+        {{"lambda", s.normalized.lambda}, {"omega", s.normalized.omega}, {"tan_alpha", std::tan(p.alpha)}, {"c", s.c}},
+        *forced_model);
     DerivationOptions opt;
     opt.order = order;
     opt.ring = RingKind::Double;
@@ -140,10 +141,11 @@ ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_m
     // omega symbolic, lambda at omega = 1: exact (symbolic-in-omega) run; order 6 gives delta_2, delta_4.
     // Inputs within 1e-14 of the robot's values (far below the series' own
     // truncation error), as small fractions: see nearby_fraction.
-    const std::string spec = "lambda=" + nearby_fraction(robot_lambda_at_unit_omega(robot), 1e-14) +
-                             ",tan_alpha=" + nearby_fraction(std::tan(robot.alpha), 1e-14) +
-                             ",c=" + nearby_fraction(c, 1e-14);
-    const ParameterPoint point = ParameterPoint::parse(spec, *forced_model);
+    const ParameterPoint point = ParameterPoint::from_values(
+        {{"lambda", nearby_fraction(robot_lambda_at_unit_omega(robot), 1e-14, "lambda")},
+         {"tan_alpha", nearby_fraction(std::tan(robot.alpha), 1e-14, "tan_alpha")},
+         {"c", nearby_fraction(c, 1e-14, "c")}},
+        *forced_model);
     DerivationOptions opt;
     opt.order = 6;
     const Derivation d = derive(forced_model, point, opt);
