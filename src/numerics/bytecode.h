@@ -8,6 +8,7 @@
 // subexpression is computed once). The program's results are registers.
 #pragma once
 
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -44,12 +45,22 @@ public:
     const std::vector<Instruction>& code() const { return code_; }
     const std::vector<std::uint32_t>& results() const { return results_; }
 
-    // Appends an instruction and returns the register it writes.
+    // Appends an instruction and returns the register it writes. Its
+    // operands are earlier registers (single assignment: run() reads no
+    // register before it is written).
     std::uint32_t emit(const Instruction& ins) {
+        assert((ins.op == OpCode::Constant || ins.a < registers()) && "operand a is an earlier register");
+        assert((!is_binary(ins.op) || ins.b < registers()) && "operand b is an earlier register");
         code_.push_back(ins);
         return std::uint32_t(registers() - 1);
     }
-    void add_result(std::uint32_t reg) { results_.push_back(reg); }
+    void add_result(std::uint32_t reg) {
+        assert(reg < registers() && "a result is a register of the program");
+        results_.push_back(reg);
+    }
+    static bool is_binary(OpCode op) {
+        return op == OpCode::Add || op == OpCode::Sub || op == OpCode::Mul || op == OpCode::Div;
+    }
 
     // Runs the program: regs must have registers() entries, the first
     // inputs() of them filled; results land in out[0 .. results()).

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <complex>
 #include <cstddef>
 #include <string>
@@ -60,7 +61,11 @@ struct CompiledRhs {
         regs[state_dim] = Scalar(tau);
         regs[state_dim + 1] = Scalar(small);
         for (std::size_t i = 0; i < parameters.size(); ++i) regs[state_dim + 2 + i] = Scalar(parameters[i]);
-        for (const GivenInput& g : given) regs[g.input] = Scalar(g.series.value(tau, g.derivative));
+        for (const GivenInput& g : given) {
+            assert(g.input >= state_dim + 2 + parameters.size() && g.input < program.inputs() &&
+                   "a given function feeds an input after the parameters");
+            regs[g.input] = Scalar(g.series.value(tau, g.derivative));
+        }
     }
 };
 
@@ -73,7 +78,7 @@ public:
     using State = std::array<double, N>;
 
     // rhs must outlive the system; rhs.state_dim == N.
-    explicit CompiledSystem(const CompiledRhs& rhs) : rhs_(rhs) {}
+    explicit CompiledSystem(const CompiledRhs& rhs) : rhs_(rhs) { assert(rhs.state_dim == N); }
 
     template <class Scalar>
     void operator()(const std::array<Scalar, N>& x, std::array<Scalar, N>& dxdt, double tau) const {

@@ -6,6 +6,7 @@
 // elimination and, being division-free, exact in every ring.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <vector>
 
@@ -14,10 +15,19 @@ namespace bristlebot {
 template <class T>
 using SquareMatrix = std::vector<std::vector<T>>;
 
+// Every row as long as the matrix is tall (checked by assert in Debug builds).
+template <class T>
+bool is_square(const SquareMatrix<T>& L) {
+    for (const auto& row : L)
+        if (row.size() != L.size()) return false;
+    return true;
+}
+
 // det of the submatrix of L on the given rows and columns (same count).
 template <class T>
 T minor_determinant(const SquareMatrix<T>& L, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols,
                     const T& zero) {
+    assert(rows.size() == cols.size() && "a minor takes as many rows as columns");
     if (rows.empty()) return zero;
     if (rows.size() == 1) return L[rows[0]][cols[0]];
     T det = zero;
@@ -34,6 +44,7 @@ T minor_determinant(const SquareMatrix<T>& L, const std::vector<std::size_t>& ro
 
 template <class T>
 T determinant(const SquareMatrix<T>& L, const T& zero) {
+    assert(is_square(L));
     std::vector<std::size_t> all(L.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
     return minor_determinant(L, all, all, zero);
@@ -43,6 +54,7 @@ T determinant(const SquareMatrix<T>& L, const T& zero) {
 // L adj(L) = det(L) I.
 template <class T>
 SquareMatrix<T> adjugate(const SquareMatrix<T>& L, const T& zero, const T& one) {
+    assert(is_square(L));
     const std::size_t n = L.size();
     SquareMatrix<T> adj(n, std::vector<T>(n, zero));
     for (std::size_t i = 0; i < n; ++i)
