@@ -4,23 +4,7 @@
 # sub-command; the same command twice gives byte-identical JSON.
 set -u
 bin="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-pass() { echo "PASS: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
-
-expect_error() {  # description, expected stderr fragment, args...
-  local what="$1" fragment="$2"; shift 2
-  "$bin" "$@" >"$work/out" 2>"$work/err"
-  local rc=$?
-  local lines; lines=$(wc -l <"$work/err")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -q -- "$fragment" "$work/err"; then
-    pass "$what: exit 2, one line: $(cat "$work/err")"
-  else
-    fail "$what: rc=$rc, $lines stderr lines: $(head -3 "$work/err")"
-  fi
-}
+. "$(dirname "$0")/../support/harness.sh"
 
 expect_error "unknown parameter" "unknown parameter 'mu'" derive --order 2 --at mu=1
 expect_error "alpha >= pi/2" "alpha must lie in (0, pi/2)" derive --order 2 --at alpha=1.6
@@ -99,5 +83,4 @@ assert f["omega_inv"][2]["exact"] == t["omega_inv"][2]["exact"]
 PY
 then pass "--route forced: JSON in r0, mean(w_2) = w*/rho_omega^2 = -768/541, same delta_2"; else fail "--route forced JSON"; fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -8,26 +8,7 @@
 # temporary directory, never under /dev.
 set -u
 bin="$1"; robots="$2"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-pass() { echo "PASS: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
-
-# description, expected stderr fragment, args... (stdout to $work/out)
-expect_error() {
-  local what="$1" fragment="$2"; shift 2
-  "$bin" "$@" >"$work/out" 2>"$work/err"
-  check_error "$what" "$fragment" $?
-}
-check_error() {
-  local what="$1" fragment="$2" rc="$3" lines; lines=$(wc -l <"$work/err")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -q -- "$fragment" "$work/err" && ! grep -q "Success" "$work/err"; then
-    pass "$what: exit 2, one line: $(cat "$work/err")"
-  else
-    fail "$what: rc=$rc, $lines stderr lines: $(head -3 "$work/err")"
-  fi
-}
+. "$(dirname "$0")/../support/harness.sh"
 
 dev="$work/dev"; mkdir "$dev"
 if mknod "$dev/null" c 1 3 2>/dev/null && mknod "$dev/full" c 1 7 && mknod "$dev/full.svg" c 1 7 && mknod "$dev/null.svg" c 1 3; then
@@ -97,5 +78,4 @@ fi
 [ "$rc" -eq 0 ] && cmp -s "$work/stdout.json" "$work/regular.json" && pass "--json /proc/self/fd/1 (stdout) into a fresh file: written in place, no --force" \
   || fail "--json /proc/self/fd/1: rc=$rc"
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

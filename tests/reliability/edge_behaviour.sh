@@ -6,11 +6,7 @@
 # beyond the cost limit.
 set -u
 bin="$1"; robots="$2"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-pass() { echo "PASS: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+. "$(dirname "$0")/../support/harness.sh"
 
 "$bin" verify --order 0 --no-reversal >"$work/v0" 2>&1; rc=$?
 if [ "$rc" -eq 0 ] && grep -q "exact at this tolerance" "$work/v0" && ! grep -q FAILED "$work/v0" && grep -q "verify     passed" "$work/v0"; then
@@ -58,5 +54,4 @@ else fail "without --yes: rc=$rc $(cat "$work/no")"; fi
 if [ "$rc" -eq 2 ] && grep -q "is a directory" "$work/yes"; then pass "--yes passes the cost check (the next check, the output path, answers)"
 else fail "--yes: rc=$rc $(cat "$work/yes")"; fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
