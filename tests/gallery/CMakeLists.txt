@@ -2,7 +2,6 @@
 # docs/models.md): closed forms, the bristle-bot against the hand-written
 # systems, observed orders of every gallery model; and the generated C++ of
 # every gallery model against direct integration (label generated_vs_integration).
-find_package(doctest REQUIRED)
 add_executable(gallery_tests test_gallery.cpp)
 target_link_libraries(gallery_tests PRIVATE bristlebot_app doctest::doctest)
 foreach(case duffing_closed_form modulated_pole_closed_form shaken_floor_is_the_forced_bristlebot
