@@ -61,8 +61,10 @@ std::string robot_file(const std::string& path_or_name) {
 
 SweepTable sweep_table(const SweepRequest& request) {
     physical::Robot robot;
-    if (!request.robot.empty()) robot = physical::read_robot_file(robot_file(request.robot));
-    else robot.name = "set=...";
+    if (!request.robot.empty())
+        robot = physical::read_robot_file(robot_file(request.robot));
+    else
+        robot.name = "set=...";
     if (!request.set.empty()) physical::apply_overrides(robot, request.set);
     physical::validate(robot);
     physical::SweepOptions opt;
@@ -83,8 +85,10 @@ SweepTable sweep_table(const SweepRequest& request) {
     for (const physical::SweepRow& row : r.rows) {
         const physical::SeriesAtPoint& s = row.series;
         // As in the CSV: outside the model's regime the speeds are missing (NaN here, empty there).
-        const bool series_ok = row.status == physical::PointStatus::Ok, sim_ok = row.sim_status == physical::PointStatus::Ok;
-        std::vector<double> v = {row.f_hz, s.Omega, s.normalized.omega, s.normalized.xi, s.normalized.lambda, s.eta_leading, s.min_n};
+        const bool series_ok = row.status == physical::PointStatus::Ok,
+                   sim_ok = row.sim_status == physical::PointStatus::Ok;
+        std::vector<double> v = {row.f_hz,      s.Omega, s.normalized.omega, s.normalized.xi, s.normalized.lambda,
+                                 s.eta_leading, s.min_n};
         for (int K = 2; K <= r.options.order; K += 2) v.push_back(series_ok ? s.vbar(K) : nan);
         v.push_back(series_ok ? s.vbar(top) / r.robot.body_length : nan);
         if (r.options.simulate)
@@ -92,13 +96,19 @@ SweepTable sweep_table(const SweepRequest& request) {
                 v.push_back(sim_ok ? x : nan);
         std::vector<std::string> status{physical::status_name(row.status)};
         if (r.options.simulate) status.push_back(physical::status_name(row.sim_status));
-        if (v.size() + status.size() != t.columns.size()) throw InternalError("sweep table: columns and values disagree");
+        if (v.size() + status.size() != t.columns.size())
+            throw InternalError("sweep table: columns and values disagree");
         for (std::size_t c = 0; c < v.size(); ++c) t.values[t.columns[c]].push_back(v[c]);
         for (std::size_t c = 0; c < status.size(); ++c) t.labels[t.columns[v.size() + c]].push_back(status[c]);
     }
     const auto& rv = r.reversal;
-    t.reversal = {{"Omega_leading", rv.Omega_leading}, {"Omega_2", rv.Omega_2}, {"Omega_4", rv.Omega_4},
-                  {"delta2", rv.delta2}, {"delta4", rv.delta4}, {"r0", rv.r0}, {"eps", rv.eps}};
+    t.reversal = {{"Omega_leading", rv.Omega_leading},
+                  {"Omega_2", rv.Omega_2},
+                  {"Omega_4", rv.Omega_4},
+                  {"delta2", rv.delta2},
+                  {"delta4", rv.delta4},
+                  {"r0", rv.r0},
+                  {"eps", rv.eps}};
     t.simulated_reversal_hz = r.simulated_reversal_hz;
     return t;
 }

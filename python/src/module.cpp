@@ -52,7 +52,8 @@ PyObject* new_exception(py::module_& m, const char* name, PyObject* bases, const
 
 void register_exceptions(py::module_& m) {
     auto& t = exception_types;
-    t.error = new_exception(m, "Error", PyExc_RuntimeError, "A bristlebot failure; str() is the command line's one-line message.");
+    t.error = new_exception(m, "Error", PyExc_RuntimeError,
+                            "A bristlebot failure; str() is the command line's one-line message.");
     const py::tuple input_error = py::make_tuple(py::handle(t.error), py::handle(PyExc_ValueError));
     t.usage = new_exception(m, "UsageError", input_error.ptr(),
                             "Bad input: an argument, a parameter point, a model or robot name or file.");
@@ -60,7 +61,8 @@ void register_exceptions(py::module_& m) {
                             "A malformed model file, or a model the engine cannot solve.");
     t.numeric = new_exception(m, "NumericFailure", t.error,
                               "An integration, periodic-orbit solve or evaluation without a trustworthy answer.");
-    t.internal = new_exception(m, "InternalError", t.error, "A broken invariant of the engine (a bug; please report it).");
+    t.internal =
+        new_exception(m, "InternalError", t.error, "A broken invariant of the engine (a bug; please report it).");
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
@@ -127,8 +129,10 @@ PYBIND11_MODULE(_core, m) {
             const SweepTable t = run_engine([&] { return sweep_table(r); });
             py::dict table;
             for (const auto& name : t.columns) {
-                if (t.values.count(name)) table[py::str(name)] = to_array(t.values.at(name));
-                else table[py::str(name)] = py::cast(t.labels.at(name));  // status columns: lists of str
+                if (t.values.count(name))
+                    table[py::str(name)] = to_array(t.values.at(name));
+                else
+                    table[py::str(name)] = py::cast(t.labels.at(name));  // status columns: lists of str
             }
             py::dict result;
             result["robot"] = t.robot_name;

@@ -29,8 +29,8 @@ ModelAnnotations annotations(const Model& model) {
         if (!found) {
             std::string known;
             for (const std::string& n : application_names()) known += (known.empty() ? "" : ", ") + n;
-            throw ModelError("model '" + model.name() + "' declares errata '" + name + "', which no application provides (known: " +
-                             known + ")");
+            throw ModelError("model '" + model.name() + "' declares errata '" + name +
+                             "', which no application provides (known: " + known + ")");
         }
         out.latex.errata_section = true;
         out.latex.errata.insert(out.latex.errata.end(), found->errata.begin(), found->errata.end());

@@ -57,9 +57,11 @@ public:
             const ex x0 = x.subs(small_ == 0);
             const ex s = expand(x - x0);
             const symbol t("t");
-            ex f = is_a<power>(e) ? pow(t, e.op(1)) : is_ex_the_function(e, sin) ? sin(t)
-                                                   : is_ex_the_function(e, cos) ? cos(t)
-                                                   : is_ex_the_function(e, exp) ? exp(t) : log(t);
+            ex f = is_a<power>(e)               ? pow(t, e.op(1))
+                   : is_ex_the_function(e, sin) ? sin(t)
+                   : is_ex_the_function(e, cos) ? cos(t)
+                   : is_ex_the_function(e, exp) ? exp(t)
+                                                : log(t);
             if (s.is_zero()) return f.subs(t == x0);
             ex sum = 0, power = 1;
             numeric factorial = 1;
@@ -158,7 +160,8 @@ ResidualReport check_residual(const Derivation& d) {
     };
     for (std::size_t i = 0; i < m.equations().size(); ++i)
         check(graph.equation_expression(i), "equation " + std::to_string(i + 1), 0);
-    for (const auto& t : m.tunings()) check(graph.output_expression(t.output), "tuned output " + t.output, t.min_harmonic);
+    for (const auto& t : m.tunings())
+        check(graph.output_expression(t.output), "tuned output " + t.output, t.min_harmonic);
     return report;
 }
 

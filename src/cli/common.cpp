@@ -43,19 +43,20 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
     if (ring == RingKind::Automatic) ring = numeric_point ? RingKind::Exact : RingKind::Symbolic;
     double t = 0;
     switch (ring) {
-    case RingKind::Double:  // 0.63 s at K = 200, time ~ K^3.4
-        t = 0.63 * std::pow(K / 200, 3.4);
-        break;
-    case RingKind::Float:  // 8 s at K = 100 with 50 digits, ~ K^3.4, about linear in the digits
-        t = 8.0 * std::pow(K / 100, 3.4) * std::max(1.0, o.digits / 50.0);
-        break;
-    case RingKind::Exact:  // 0.9 s at K = 32, ~ K^4
-        t = 0.9 * std::pow(K / 32, 4);
-        break;
-    case RingKind::Symbolic:
-    case RingKind::Automatic:  // all parameters free (FLINT numerators): 2.1 s at K = 6, 74 s at K = 8, x6 per order
-        t = 2.2 * std::pow(6.0, K - 6);
-        break;
+        case RingKind::Double:  // 0.63 s at K = 200, time ~ K^3.4
+            t = 0.63 * std::pow(K / 200, 3.4);
+            break;
+        case RingKind::Float:  // 8 s at K = 100 with 50 digits, ~ K^3.4, about linear in the digits
+            t = 8.0 * std::pow(K / 100, 3.4) * std::max(1.0, o.digits / 50.0);
+            break;
+        case RingKind::Exact:  // 0.9 s at K = 32, ~ K^4
+            t = 0.9 * std::pow(K / 32, 4);
+            break;
+        case RingKind::Symbolic:
+        case RingKind::Automatic:  // all parameters free (FLINT numerators): 2.1 s at K = 6, 74 s at K = 8, x6 per
+                                   // order
+            t = 2.2 * std::pow(6.0, K - 6);
+            break;
     }
     // The reversal at a numeric point: one derivation in truncated Taylor
     // series (docs/benchmarks.md): 12 s at K = 32, ~ K^5.5 (measured K = 16..32).
@@ -66,11 +67,14 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
 void check_cost(const std::string& request, double seconds, bool yes) {
     if (yes || !(seconds > kCostLimitSeconds)) return;
     char estimate[64];
-    if (seconds < 3600) std::snprintf(estimate, sizeof estimate, "%.0f minutes", std::ceil(seconds / 60));
-    else if (seconds < 86400 * 3) std::snprintf(estimate, sizeof estimate, "%.0f hours", std::ceil(seconds / 3600));
-    else std::snprintf(estimate, sizeof estimate, "more than %.0f days", std::floor(std::min(seconds, 1e12) / 86400));
-    throw UsageError(request + " is estimated to take " + estimate + " (limit " + std::to_string(int(kCostLimitSeconds)) +
-                     " s without --yes; add --yes to run it anyway)");
+    if (seconds < 3600)
+        std::snprintf(estimate, sizeof estimate, "%.0f minutes", std::ceil(seconds / 60));
+    else if (seconds < 86400 * 3)
+        std::snprintf(estimate, sizeof estimate, "%.0f hours", std::ceil(seconds / 3600));
+    else
+        std::snprintf(estimate, sizeof estimate, "more than %.0f days", std::floor(std::min(seconds, 1e12) / 86400));
+    throw UsageError(request + " is estimated to take " + estimate + " (limit " +
+                     std::to_string(int(kCostLimitSeconds)) + " s without --yes; add --yes to run it anyway)");
 }
 
 OrderProgress::OrderProgress() : enabled_(isatty(fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()) {}

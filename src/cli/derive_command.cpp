@@ -42,16 +42,18 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
     const app::TextNotation names = app::annotations(m).text;  // the application's names, if the model declares one
     const std::string eta = m.small().get_name();
     out << "model      " << m.name() << ": " << m.title() << "\n";
-    out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", "
-        << std::fixed << std::setprecision(3) << d.seconds << " s)\n";
+    out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", " << std::fixed
+        << std::setprecision(3) << d.seconds << " s)\n";
     out << "parameters ";
     bool first = true;
     for (const auto& p : m.parameters()) {
-        out << (first ? "" : ", ") << p.name << " = " << exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions()));
+        out << (first ? "" : ", ") << p.name << " = "
+            << exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions()));
         first = false;
     }
-    for (const auto& a : m.angles()) out << ", " << a.tan_symbol.get_name() << " = "
-                                       << exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions()));
+    for (const auto& a : m.angles())
+        out << ", " << a.tan_symbol.get_name() << " = "
+            << exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions()));
     out << "\n";
     const bool values = d.point.all_numeric();
     auto show = [&](const std::string& label, const GiNaC::ex& e) {
@@ -64,7 +66,8 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
         for (const auto& [j, name] : names.mean_velocity_names) out << "; j = " << j << " is " << name;
         out << "):\n";
         for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
-            if (!d.mean_velocity[j].is_zero()) show("mean(" + *m.velocity() + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
+            if (!d.mean_velocity[j].is_zero())
+                show("mean(" + *m.velocity() + "_" + std::to_string(j) + ")", d.mean_velocity[j]);
     }
     if (!d.omega_inv.empty() && m.reversal()) {
         out << "reversal   " << m.reversal()->parameter << "_inv = sum " << eta << "^p delta_p (with "
@@ -73,14 +76,15 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
             if (!d.omega_inv[p].is_zero()) show("delta_" + std::to_string(p), canonical_quotient(d.omega_inv[p]));
     }
     if (m.forcing() && !d.rho.is_zero()) {
-        out << "forcing    first harmonic of " << *m.forcing() << " = " << exact_string(m.forcing_scale()) << " * r0, r0 = sum r_j "
-            << eta << "^j:\n";
+        out << "forcing    first harmonic of " << *m.forcing() << " = " << exact_string(m.forcing_scale())
+            << " * r0, r0 = sum r_j " << eta << "^j:\n";
         for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
             if (!d.forcing_amplitude[j].is_zero()) show("r_" + std::to_string(j), d.forcing_amplitude[j]);
         show(names.phase, d.phi);
     }
     if (check) {
-        out << "self-check " << (check->ok ? "passed" : "FAILED") << ": series substituted into the full equations, residual "
+        out << "self-check " << (check->ok ? "passed" : "FAILED")
+            << ": series substituted into the full equations, residual "
             << (check->ok ? "vanishes exactly" : check->failure) << " through order " << d.order << " ("
             << check->checked_orders << " equation-orders)\n";
     }
@@ -91,26 +95,30 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
 Runner add_derive_command(CLI::App& app) {
     auto o = std::make_shared<DeriveOptions>();
     app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->default_str("4");
-    app.add_option("--at", o->at,
-                   "Parameter values NAME=VALUE,... (xi, lambda, omega, c, alpha [radians], tan_alpha); exact rationals "
-                   "(3/2) or decimals. Left-out parameters stay symbolic; with --at, xi = lambda*omega^2 unless given, "
-                   "and omega = sqrt(xi/lambda) if only xi and lambda are given.");
+    app.add_option(
+        "--at", o->at,
+        "Parameter values NAME=VALUE,... (xi, lambda, omega, c, alpha [radians], tan_alpha); exact rationals "
+        "(3/2) or decimals. Left-out parameters stay symbolic; with --at, xi = lambda*omega^2 unless given, "
+        "and omega = sqrt(xi/lambda) if only xi and lambda are given.");
     app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
     app.add_option("--route", o->route,
                    "tuned: n an ansatz tuned so that f is sinusoidal, series in eta (section 3, the default); "
                    "forced: f = omega^2 r0 sin(tau) given and n unknown, series in r0 (the Appendix)")
         ->check(CLI::IsMember({"tuned", "forced"}));
-    app.add_option("--model", o->model, "Model file, or a name under derivations/ (instead of --route)")->default_str("bristlebot");
+    app.add_option("--model", o->model, "Model file, or a name under derivations/ (instead of --route)")
+        ->default_str("bristlebot");
     app.add_flag("--numeric", o->numeric, "Floating-point coefficients (complex double, or CLN floats with --digits)");
     app.add_option("--digits", o->digits, "Decimal digits of the CLN floating-point ring (with --numeric)");
     app.add_flag("--check", o->check, "Also run the independent residual self-check");
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency series");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
-    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
+    app.add_flag("--yes", o->yes,
+                 "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         if (!o->route.empty() && !o->model.empty()) throw UsageError("give either --route or --model, not both");
-        const std::string model_name =
-            !o->model.empty() ? o->model : o->route == "forced" ? "bristlebot_forced" : "bristlebot";
+        const std::string model_name = !o->model.empty()      ? o->model
+                                       : o->route == "forced" ? "bristlebot_forced"
+                                                              : "bristlebot";
         auto model = load_model(model_name);
         DerivationOptions opts;
         opts.order = parse_order(o->order);
@@ -138,8 +146,10 @@ Runner add_derive_command(CLI::App& app) {
         }
         std::ostringstream text;
         print_summary(d, o->check ? &report : nullptr, text);
-        if (o->json.empty()) write_stdout(text.str());
-        else std::cerr << text.str();
+        if (o->json.empty())
+            write_stdout(text.str());
+        else
+            std::cerr << text.str();
         return (o->check && !report.ok) ? 1 : 0;
     };
 }

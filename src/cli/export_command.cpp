@@ -39,15 +39,19 @@ Runner add_export_command(CLI::App& app) {
     app.add_option("--format", o->format, "Output format for --output-style use: latex or cpp (optional check)");
     app.add_option("--sympy", o->sympy, "Write a Python module of exact sympy expressions to FILE.py ('-' for stdout)");
     app.add_option("--mathematica", o->mathematica, "Write Wolfram Language definitions to FILE.wl ('-' for stdout)");
-    app.add_option("--matlab", o->matlab, "Write vectorized MATLAB/Octave functions (<model>_order<K>_*.m) into directory DIR");
+    app.add_option("--matlab", o->matlab,
+                   "Write vectorized MATLAB/Octave functions (<model>_order<K>_*.m) into directory DIR");
     app.add_flag("--force", o->force, "Overwrite existing files");
-    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
+    app.add_flag("--yes", o->yes,
+                 "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         if (!o->format.empty() && o->format != "latex" && o->format != "cpp")
             throw UsageError("unknown export format '" + o->format + "' (expected latex or cpp)");
         if (o->latex.empty() && o->cpp.empty() && o->sympy.empty() && o->mathematica.empty() && o->matlab.empty())
-            throw UsageError("export needs --latex FILE or --cpp DIR (or --sympy FILE.py, --mathematica FILE.wl, --matlab DIR)");
-        if (!o->format.empty() && ((o->format == "latex" && o->latex.empty()) || (o->format == "cpp" && o->cpp.empty())))
+            throw UsageError(
+                "export needs --latex FILE or --cpp DIR (or --sympy FILE.py, --mathematica FILE.wl, --matlab DIR)");
+        if (!o->format.empty() &&
+            ((o->format == "latex" && o->latex.empty()) || (o->format == "cpp" && o->cpp.empty())))
             throw UsageError("--format " + o->format + " needs --" + o->format);
         namespace fs = std::filesystem;
         const int order = parse_order(o->order);
@@ -58,9 +62,11 @@ Runner add_export_command(CLI::App& app) {
         const std::string stem = o->basename.empty() ? cpp_default_basename(*model, order) : o->basename;
         // A file stem, not a path: the files stay inside the --cpp directory.
         if (stem.empty() || stem[0] == '.' || stem.size() > 100 ||
-            stem.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") != std::string::npos)
-            throw UsageError("--basename must be a file stem of letters, digits, '_', '-' and '.' (not starting with '.'; got '" +
-                             excerpt(stem) + "')");
+            stem.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") !=
+                std::string::npos)
+            throw UsageError(
+                "--basename must be a file stem of letters, digits, '_', '-' and '.' (not starting with '.'; got '" +
+                excerpt(stem) + "')");
         // An output directory (--cpp, --matlab), created if missing.
         const auto output_directory = [](const std::string& option, const std::string& path) {
             const fs::path dir(path);
@@ -119,7 +125,8 @@ Runner add_export_command(CLI::App& app) {
         }
         if (!o->matlab.empty()) {
             const auto files = matlab_export(d);
-            for (std::size_t i = 0; i < files.size(); ++i) write_output_file(matlab_files[i].string(), files[i].second, o->force);
+            for (std::size_t i = 0; i < files.size(); ++i)
+                write_output_file(matlab_files[i].string(), files[i].second, o->force);
             std::cerr << "wrote " << files.size() << " MATLAB files into " << o->matlab << "\n";
         }
         return 0;

@@ -11,10 +11,11 @@
 
 int main(int argc, char** argv) {
     using namespace bristlebot;
-    CLI::App app{"bristlebot: a symbolic-numeric perturbation engine for the bristle-bot of Cicconofri & DeSimone.\n"
-                 "Derives the periodic solution as a power series in the forcing amplitude eta by harmonic balance,\n"
-                 "exports it, and verifies it against direct numerical integration.",
-                 "bristlebot"};
+    CLI::App app{
+        "bristlebot: a symbolic-numeric perturbation engine for the bristle-bot of Cicconofri & DeSimone.\n"
+        "Derives the periodic solution as a power series in the forcing amplitude eta by harmonic balance,\n"
+        "exports it, and verifies it against direct numerical integration.",
+        "bristlebot"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "bristlebot 0.1.0");
     std::map<CLI::App*, cli::Runner> runners;
@@ -23,10 +24,18 @@ int main(int argc, char** argv) {
         runners[sub] = make(*sub);
     };
     add("derive", "Expand the model to order K and print or write the series (JSON).", cli::add_derive_command);
-    add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).", cli::add_export_command);
-    add("verify", "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet multipliers.", cli::add_verify_command);
-    add("sweep", "A physical robot (SI units): mean speed against motor frequency from the series and, with --simulate, the dimensional model; CSV and plots.", cli::add_sweep_command);
-    add("radius", "Estimate the radius of convergence in eta (root test, Domb-Sykes, Pade poles) at a numeric point.", cli::add_radius_command);
+    add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).",
+        cli::add_export_command);
+    add("verify",
+        "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet "
+        "multipliers.",
+        cli::add_verify_command);
+    add("sweep",
+        "A physical robot (SI units): mean speed against motor frequency from the series and, with --simulate, the "
+        "dimensional model; CSV and plots.",
+        cli::add_sweep_command);
+    add("radius", "Estimate the radius of convergence in eta (root test, Domb-Sykes, Pade poles) at a numeric point.",
+        cli::add_radius_command);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

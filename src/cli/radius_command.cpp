@@ -24,21 +24,30 @@ struct RadiusOptions {
 
 Runner add_radius_command(CLI::App& app) {
     auto o = std::make_shared<RadiusOptions>();
-    app.add_option("--order,-K", o->order, "Expansion order K (at least 22 for an even mean-velocity series; 100 settles the Pade poles of the bristle-bot to ~0.2%)")->default_str("100");
-    app.add_option("--at", o->at,
-                   std::string("Parameter values NAME=VALUE,... (every parameter needs a value). Default if omitted: the "
-                               "model's example point; for the bristle-bot ") + kPaperPoint);
+    app.add_option("--order,-K", o->order,
+                   "Expansion order K (at least 22 for an even mean-velocity series; 100 settles the Pade poles of the "
+                   "bristle-bot to ~0.2%)")
+        ->default_str("100");
+    app.add_option(
+        "--at", o->at,
+        std::string("Parameter values NAME=VALUE,... (every parameter needs a value). Default if omitted: the "
+                    "model's example point; for the bristle-bot ") +
+            kPaperPoint);
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
-    app.add_option("--digits", o->digits, "Decimal digits of the CLN float ring the coefficients are derived in (0: complex double)")
+    app.add_option("--digits", o->digits,
+                   "Decimal digits of the CLN float ring the coefficients are derived in (0: complex double)")
         ->default_str("50");
     app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
-    app.add_flag("--yes", o->yes, "Run even if the request is estimated to take longer than the limit (README, Limits)");
+    app.add_flag("--yes", o->yes,
+                 "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
         check_output_paths({{"--json", o->json}}, o->force);
         auto model = load_model(o->model);
         const ParameterPoint point = ParameterPoint::parse(point_or_default(o->at, *model, "radius"), *model);
-        if (!point.all_numeric()) throw UsageError("radius needs a numeric value for every parameter of model '" + model->name() + "' (--at)");
+        if (!point.all_numeric())
+            throw UsageError("radius needs a numeric value for every parameter of model '" + model->name() +
+                             "' (--at)");
         DerivationOptions opts;
         opts.order = parse_order(o->order);
         opts.reversal = false;

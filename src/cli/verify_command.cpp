@@ -51,7 +51,8 @@ std::string convergence_plot_script(const verify::ConvergenceReport& r) {
         std::vector<std::pair<double, double>> points;
     };
     std::vector<Curve> curves;
-    Curve th{"n-given max|theta - theta(K)|", r.ngiven_predicted, {}}, w{"n-given max|w - w(K)|", r.ngiven_predicted, {}};
+    Curve th{"n-given max|theta - theta(K)|", r.ngiven_predicted, {}},
+        w{"n-given max|w - w(K)|", r.ngiven_predicted, {}};
     for (const auto& row : r.ngiven) {
         th.points.push_back({row.eta, row.err_theta});
         w.points.push_back({row.eta, row.err_w});
@@ -74,8 +75,8 @@ std::string convergence_plot_script(const verify::ConvergenceReport& r) {
         if (!plots.empty()) plots += ", \\\n     ";
         std::ostringstream line;
         line.precision(10);
-        line << "'-' using 1:2 with linespoints pt 7 lw 2 lc " << color << " title '" << c.title << "', "
-             << y0 << "*(x/" << e0 << ")**" << c.predicted << " with lines dt 2 lc " << color << " title 'slope "
+        line << "'-' using 1:2 with linespoints pt 7 lw 2 lc " << color << " title '" << c.title << "', " << y0
+             << "*(x/" << e0 << ")**" << c.predicted << " with lines dt 2 lc " << color << " title 'slope "
              << c.predicted << "'";
         plots += line.str();
         ++color;
@@ -98,9 +99,11 @@ Runner add_verify_command(CLI::App& app) {
                                "unless given). Default if omitted: ") +
                        kDefaultPoint + " (so omega = 2)");
     app.add_option("--eta", o->eta, "Decreasing values of eta, comma-separated")->default_str("0.2,0.1,0.05,0.025");
-    app.add_option("--json", o->json, "Also write the results as JSON to FILE ('-' for stdout, tables then go to stderr)");
+    app.add_option("--json", o->json,
+                   "Also write the results as JSON to FILE ('-' for stdout, tables then go to stderr)");
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
-    app.add_option("--plot", o->plot, "Plot the errors against eta (log axes, predicted slopes) to FILE.svg or FILE.png");
+    app.add_option("--plot", o->plot,
+                   "Plot the errors against eta (log axes, predicted slopes) to FILE.svg or FILE.png");
     app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency check");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     app.footer(
@@ -109,7 +112,8 @@ Runner add_verify_command(CLI::App& app) {
         "velocity mean against the series: O(eta^(K+1)). The bristle-bot model also gets, against the\n"
         "hand-written systems (RKF78, tol 1e-14):\n"
         "  n-given system (n = tuned ansatz through eta^K): max|theta - theta_K|, max|w - w_K| = O(eta^(K+1));\n"
-        "  forced system (f = omega^2 r0 sin tau, r0 = sum r_j eta^j): mean(w) error O(eta^(K+1)), O(eta^(K+2)) for even K;\n"
+        "  forced system (f = omega^2 r0 sin tau, r0 = sum r_j eta^j): mean(w) error O(eta^(K+1)), O(eta^(K+2)) for "
+        "even K;\n"
         "  reversal (xi = lambda omega^2): root of mean(w) in omega vs 1 + eta^2 delta_2 (+ ...): O(eta^4).\n"
         "An order passes if observed >= predicted - 0.3 (parity can make it one higher).\n"
         "Exit status: 0 all passed, 1 an observed order misses its prediction or a Floquet multiplier\n"
@@ -154,8 +158,10 @@ Runner add_verify_command(CLI::App& app) {
         if (!o->json.empty()) write_output_file(o->json, json.dump(1) + "\n", o->force);
         tables_text += verify::format_tables(mreport);
         // With --json - the document owns stdout and the tables go to stderr.
-        if (o->json == "-") std::cerr << tables_text;
-        else write_stdout(tables_text);
+        if (o->json == "-")
+            std::cerr << tables_text;
+        else
+            write_stdout(tables_text);
         return ok ? 0 : 1;
     };
 }

@@ -54,10 +54,13 @@ void split_term(const ex& t, numeric& c, std::vector<std::pair<ex, int>>& f) {
     c = 1;
     const exvector fs = is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t};
     for (const ex& x : fs) {
-        if (is_a<numeric>(x)) c *= ex_to<numeric>(x);
-        else if (is_a<power>(x) && is_a<symbol>(x.op(0)) && is_a<numeric>(x.op(1)) && ex_to<numeric>(x.op(1)).is_pos_integer())
+        if (is_a<numeric>(x))
+            c *= ex_to<numeric>(x);
+        else if (is_a<power>(x) && is_a<symbol>(x.op(0)) && is_a<numeric>(x.op(1)) &&
+                 ex_to<numeric>(x.op(1)).is_pos_integer())
             f.push_back({x.op(0), static_cast<int>(ex_to<numeric>(x.op(1)).to_long())});
-        else f.push_back({x, 1});
+        else
+            f.push_back({x, 1});
     }
 }
 
@@ -78,7 +81,8 @@ Poly to_poly(const ex& sum) {
     }
     Poly p;
     std::map<std::string, int> index;
-    for (const auto& [k, x] : by_key) index[k] = static_cast<int>(p.keys.size()), p.keys.push_back(k), p.vars.push_back(x);
+    for (const auto& [k, x] : by_key)
+        index[k] = static_cast<int>(p.keys.size()), p.keys.push_back(k), p.vars.push_back(x);
     std::map<std::vector<int>, numeric> merged;
     for (const auto& [c, keyed] : raw) {
         std::vector<int> e(p.keys.size(), 0);
@@ -90,9 +94,7 @@ Poly to_poly(const ex& sum) {
     return p;
 }
 
-bool exact_double(const numeric& c) {
-    return c.is_real() && numeric(cln::rational(cln::cl_DF(c.to_double()))) == c;
-}
+bool exact_double(const numeric& c) { return c.is_real() && numeric(cln::rational(cln::cl_DF(c.to_double()))) == c; }
 
 std::string literal(const numeric& n) {
     if (!n.is_real()) throw std::runtime_error("C++ export: complex coefficient");
@@ -137,7 +139,8 @@ public:
         if (is_a<numeric>(e)) return literal(ex_to<numeric>(e));
         if (is_a<symbol>(e)) {
             auto it = leaf_.find(ex_to<symbol>(e).get_name());
-            if (it == leaf_.end()) throw std::runtime_error("C++ export: unexpected symbol " + ex_to<symbol>(e).get_name());
+            if (it == leaf_.end())
+                throw std::runtime_error("C++ export: unexpected symbol " + ex_to<symbol>(e).get_name());
             return it->second;
         }
         if (!has_symbol(e)) return constant(e);
@@ -145,10 +148,12 @@ public:
         auto it = memo_.find(key);
         if (it != memo_.end()) return it->second;
         std::string name;
-        if (is_a<add>(e)) name = polynomial(e);
+        if (is_a<add>(e))
+            name = polynomial(e);
         else if (is_a<power>(e) && is_a<numeric>(e.op(1)) && ex_to<numeric>(e.op(1)).is_pos_integer())
             name = int_power(e.op(0), ex_to<numeric>(e.op(1)).to_long());
-        else name = local("double", rhs(e));
+        else
+            name = local("double", rhs(e));
         memo_[key] = name;
         return name;
     }
@@ -203,7 +208,10 @@ private:
         };
         std::vector<Factor> factors;
         for (const ex& f : e) {
-            if (is_a<numeric>(f)) { coeff *= ex_to<numeric>(f); continue; }
+            if (is_a<numeric>(f)) {
+                coeff *= ex_to<numeric>(f);
+                continue;
+            }
             ex base = f, expo = 1;
             if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
             if (!(is_a<numeric>(expo) && ex_to<numeric>(expo).is_integer())) {
@@ -226,7 +234,8 @@ private:
         }
         if (!coeff.is_equal(1) && !coeff.is_equal(-1)) num = literal(coeff) + (num.empty() ? "" : " * " + num);
         if (num.empty()) num = "1.0";
-        std::string r = den.empty() ? num : (den.find(' ') == std::string::npos ? num + " / " + den : num + " / (" + den + ")");
+        std::string r =
+            den.empty() ? num : (den.find(' ') == std::string::npos ? num + " / " + den : num + " / (" + den + ")");
         return coeff.is_equal(-1) ? "-(" + r + ")" : r;
     }
 
@@ -249,12 +258,14 @@ private:
     std::string power_rhs(const ex& b, const ex& x) {
         if (!is_a<numeric>(x)) return "std::pow(" + emit(b) + ", " + emit(x) + ")";
         const numeric n = ex_to<numeric>(x);
-        if (n.is_integer()) return n.is_negative() ? "1.0 / " + int_power(b, (-n).to_long()) : int_power(b, n.to_long());
+        if (n.is_integer())
+            return n.is_negative() ? "1.0 / " + int_power(b, (-n).to_long()) : int_power(b, n.to_long());
         if (n.denom() == 2) {
             const std::string root = "std::sqrt(" + emit(b) + ")";
             const numeric whole = (n.numer() - 1) / 2;  // floor for odd numerators
             if (whole.is_zero()) return root;
-            return whole.is_negative() ? root + " / " + int_power(b, (-whole).to_long()) : root + " * " + int_power(b, whole.to_long());
+            return whole.is_negative() ? root + " / " + int_power(b, (-whole).to_long())
+                                       : root + " * " + int_power(b, whole.to_long());
         }
         return "std::pow(" + emit(b) + ", " + literal(n) + ")";
     }
@@ -262,7 +273,7 @@ private:
     std::string function_call(const ex& e) {
         const std::string name = ex_to<function>(e).get_name();
         static const std::map<std::string, std::string> known = {
-            {"atan2", "std::atan2"}, {"sin", "std::sin"}, {"cos", "std::cos"}, {"tan", "std::tan"},
+            {"atan2", "std::atan2"}, {"sin", "std::sin"}, {"cos", "std::cos"},   {"tan", "std::tan"},
             {"exp", "std::exp"},     {"log", "std::log"}, {"atan", "std::atan"}, {"abs", "std::fabs"}};
         auto k = known.find(name);
         if (k == known.end()) throw std::runtime_error("C++ export: unsupported function " + name);
@@ -321,7 +332,8 @@ private:
         for (std::size_t i = 1; i <= n; ++i) below[i] = below[i - 1] + (ks[i] - ks[i - 1]) + 1;
         std::string h = horner(groups[ks[n]], above + below[n]);
         for (std::size_t i = n; i-- > 0;)
-            h = local("vb", h + " * " + vb_power(best, ks[i + 1] - ks[i]) + " + " + horner(groups[ks[i]], above + below[i] + 1));
+            h = local("vb", h + " * " + vb_power(best, ks[i + 1] - ks[i]) + " + " +
+                                horner(groups[ks[i]], above + below[i] + 1));
         if (ks[0] > 0) h = local("vb", h + " * " + vb_power(best, ks[0]));
         return h;
     }
@@ -344,8 +356,8 @@ private:
         body_ << indent_ << "double " << name << " = " << h << "[0];\n"
               << indent_ << "if (!(" << h << "[1] * kBoundScale <= std::fabs(" << name << "))) {\n"
               << indent_ << "    const double x[] = {" << xs << "};\n"
-              << indent_ << "    " << name << " = polynomial_dd(" << table << ", sizeof " << table << " / sizeof " << table
-              << "[0], x);\n"
+              << indent_ << "    " << name << " = polynomial_dd(" << table << ", sizeof " << table << " / sizeof "
+              << table << "[0], x);\n"
               << indent_ << "}\n";
         return name;
     }
@@ -385,17 +397,23 @@ std::string cpp_identifier(const std::string& name) {
     std::string out;
     for (char ch : name) {
         const bool ok = std::isalnum(static_cast<unsigned char>(ch)) != 0;
-        if (ok) out += ch;
-        else if (!out.empty() && out.back() != '_') out += '_';  // no "__": reserved in C++
+        if (ok)
+            out += ch;
+        else if (!out.empty() && out.back() != '_')
+            out += '_';  // no "__": reserved in C++
     }
     while (!out.empty() && out.back() == '_') out.pop_back();
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "model_" + out;
     return out;
 }
 
-std::string cpp_namespace(const Derivation& d) { return cpp_identifier(d.model->name()) + "_order" + std::to_string(d.order); }
+std::string cpp_namespace(const Derivation& d) {
+    return cpp_identifier(d.model->name()) + "_order" + std::to_string(d.order);
+}
 
-std::string cpp_default_basename(const Model& model, int order) { return cpp_identifier(model.name()) + "_order" + std::to_string(order); }
+std::string cpp_default_basename(const Model& model, int order) {
+    return cpp_identifier(model.name()) + "_order" + std::to_string(order);
+}
 
 static std::string cpp_regenerate_command(const Derivation& d, const std::string& basename) {
     std::string output = "--cpp DIR";
@@ -449,12 +467,13 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     for (const auto& [name, e] : entries) h << "double " << name << "(const Parameters& p);\n";
     h << "\n// Lookup by order j and harmonic k (0 if absent).\n";
     for (const auto& name : d.series_names)
-        for (int c = 1; c >= 0; --c) h << "double " << name << "_" << cs_name(c) << "(int j, int k, const Parameters& p);\n";
+        for (int c = 1; c >= 0; --c)
+            h << "double " << name << "_" << cs_name(c) << "(int j, int k, const Parameters& p);\n";
     h << "double mean_velocity(int j, const Parameters& p);\n\n"
       << "// All coefficients at once.\nstruct Coefficients {\n";
     for (const auto& name : d.series_names)
-        h << "    double " << name << "_cos[" << K + 1 << "][" << H + 1 << "] = {}, " << name << "_sin[" << K + 1 << "][" << H + 1
-          << "] = {};\n";
+        h << "    double " << name << "_cos[" << K + 1 << "][" << H + 1 << "] = {}, " << name << "_sin[" << K + 1
+          << "][" << H + 1 << "] = {};\n";
     h << "    double mean_velocity[" << K + 1 << "] = {};\n};\nCoefficients coefficients(const Parameters& p);\n\n"
       << "// Truncated series sum_{j<=" << K << "} eta^j x_j(tau) and its tau-derivative.\n";
     for (const auto& name : d.series_names) {
@@ -463,17 +482,21 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
         h << "double " << name << "(const Parameters& p, double eta, double tau);\n";
         h << "double " << name << "_dot(const Parameters& p, double eta, double tau);\n";
     }
-    h << "// Mean velocity sum_{j<=" << K << "} eta^j <w_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n\n"
-      << "struct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* exact;\n};\n"
-      << "extern const Entry entries[];\nextern const std::size_t entry_count;\n\n}  // namespace bristlebot::generated::" << ns
-      << "\n";
+    h << "// Mean velocity sum_{j<=" << K
+      << "} eta^j <w_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n\n"
+      << "struct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* "
+         "exact;\n};\n"
+      << "extern const Entry entries[];\nextern const std::size_t entry_count;\n\n}  // namespace "
+         "bristlebot::generated::"
+      << ns << "\n";
 
     PolynomialTables tables;
     std::ostringstream functions;
     for (const auto& [name, e] : entries) {
         CodeGen g(syms, "    ", tables);
         const std::string r = g.emit(e);
-        functions << "double " << name << "(const Parameters& p) {\n    (void)p;\n" << g.body() << "    return " << r << ";\n}\n\n";
+        functions << "double " << name << "(const Parameters& p) {\n    (void)p;\n"
+                  << g.body() << "    return " << r << ";\n}\n\n";
     }
 
     s << "// Generated by bristlebot export: model " << d.model->name() << ", order " << K << ".\n"
@@ -530,20 +553,23 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
           << "double polynomial_dd(const Monomial* m, std::size_t n, const double* x) {\n"
           << "    dd power[" << tables.max_vars << "][" << tables.max_exponent + 1 << "];\n"
           << "    int built[" << tables.max_vars << "];\n"
-          << "    for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }\n"
+          << "    for (std::size_t v = 0; v < " << tables.max_vars
+          << "; ++v) { power[v][0] = dd{1.0, 0.0}; built[v] = 0; }\n"
           << "    dd s{0.0, 0.0};\n"
           << "    for (std::size_t i = 0; i < n; ++i) {\n"
           << "        dd t{m[i].hi, m[i].lo};\n"
           << "        for (std::size_t v = 0; v < " << tables.max_vars << "; ++v) {\n"
           << "            const int e = m[i].e[v];\n"
           << "            if (e == 0) continue;\n"
-          << "            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], x[v]);\n"
+          << "            for (; built[v] < e; ++built[v]) power[v][built[v] + 1] = dd_mul_d(power[v][built[v]], "
+             "x[v]);\n"
           << "            t = dd_mul(t, power[v][e]);\n"
           << "        }\n"
           << "        s = dd_add(s, t);\n"
           << "    }\n"
           << "    return s.hi + s.lo;\n}\n";
-    s << "\n" << tables.text.str() << "}  // namespace\n\n"
+    s << "\n"
+      << tables.text.str() << "}  // namespace\n\n"
       << "bool set_parameter(Parameters& p, const char* name, double value) {\n";
     for (const auto& sym : syms)
         s << "    if (std::strcmp(name, \"" << sym.name << "\") == 0) { p." << sym.name << " = value; return true; }\n";
@@ -555,8 +581,8 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
             for (std::size_t j = 0; j < orders.size(); ++j)
                 for (const Harmonic& hm : orders[j])
                     if (c || hm.k > 0)
-                        s << "    if (j == " << j << " && k == " << hm.k << ") return " << name << "_" << j << "_" << cs_name(c)
-                          << "_" << hm.k << "(p);\n";
+                        s << "    if (j == " << j << " && k == " << hm.k << ") return " << name << "_" << j << "_"
+                          << cs_name(c) << "_" << hm.k << "(p);\n";
             s << "    (void)p; (void)j; (void)k;\n    return 0.0;\n}\n\n";
         }
     s << "double mean_velocity(int j, const Parameters& p) {\n";
@@ -570,7 +596,9 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
             for (const Harmonic& hm : orders[j]) {
                 const std::string stem = name + "_" + std::to_string(j) + "_";
                 s << "    c." << name << "_cos[" << j << "][" << hm.k << "] = " << stem << "cos_" << hm.k << "(p);\n";
-                if (hm.k > 0) s << "    c." << name << "_sin[" << j << "][" << hm.k << "] = " << stem << "sin_" << hm.k << "(p);\n";
+                if (hm.k > 0)
+                    s << "    c." << name << "_sin[" << j << "][" << hm.k << "] = " << stem << "sin_" << hm.k
+                      << "(p);\n";
             }
     }
     for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
@@ -594,14 +622,15 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
       << "    for (int j = order; j >= 0; --j) {\n"
       << "        double x = 0.0;\n"
       << "        for (int k = 0; k <= max_harmonic; ++k)\n"
-      << "            x += derivative ? k * (sn[j][k] * ck[k] - cs[j][k] * sk[k]) : cs[j][k] * ck[k] + sn[j][k] * sk[k];\n"
+      << "            x += derivative ? k * (sn[j][k] * ck[k] - cs[j][k] * sk[k]) : cs[j][k] * ck[k] + sn[j][k] * "
+         "sk[k];\n"
       << "        total = total * eta + x;\n"
       << "    }\n    return total;\n}\n}  // namespace\n\n";
     for (const auto& name : d.series_names) {
-        s << "double " << name << "(const Coefficients& c, double eta, double tau) { return sum(c." << name << "_cos, c." << name
-          << "_sin, eta, tau, false); }\n";
-        s << "double " << name << "_dot(const Coefficients& c, double eta, double tau) { return sum(c." << name << "_cos, c."
-          << name << "_sin, eta, tau, true); }\n";
+        s << "double " << name << "(const Coefficients& c, double eta, double tau) { return sum(c." << name
+          << "_cos, c." << name << "_sin, eta, tau, false); }\n";
+        s << "double " << name << "_dot(const Coefficients& c, double eta, double tau) { return sum(c." << name
+          << "_cos, c." << name << "_sin, eta, tau, true); }\n";
         s << "double " << name << "(const Parameters& p, double eta, double tau) { return " << name
           << "(coefficients(p), eta, tau); }\n";
         s << "double " << name << "_dot(const Parameters& p, double eta, double tau) { return " << name
@@ -609,15 +638,17 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     }
     s << "double mean_velocity_sum(const Parameters& p, double eta) {\n    double total = 0.0;\n";
     for (int j = static_cast<int>(d.mean_velocity.size()) - 1; j >= 0; --j)
-        s << "    total = total * eta + " << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
+        s << "    total = total * eta + "
+          << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
           << ";\n";
     s << (d.mean_velocity.empty() ? "    (void)p; (void)eta;\n" : "    (void)p;\n") << "    return total;\n}\n\n";
     s << "const Entry entries[] = {\n";
     for (const auto& [name, e] : entries) {
         s << "    {\"" << name << "\", &" << name << ", \"" << canonical_string(e) << "\"},\n";
     }
-    s << "};\nconst std::size_t entry_count = sizeof entries / sizeof entries[0];\n\n}  // namespace bristlebot::generated::" << ns
-      << "\n";
+    s << "};\nconst std::size_t entry_count = sizeof entries / sizeof entries[0];\n\n}  // namespace "
+         "bristlebot::generated::"
+      << ns << "\n";
     return {h.str(), s.str()};
 }
 

@@ -90,7 +90,10 @@ json to_json(const Derivation& d) {
     }
     for (const auto& a : d.model->angles()) {
         for (const auto& entry : d.point.entries())
-            if (entry.name == a.name) params[a.name] = json{{"exact", exact_string(entry.value)}, {"value", ex_to<numeric>(entry.value.evalf()).to_double()}, {"origin", "given"}};
+            if (entry.name == a.name)
+                params[a.name] = json{{"exact", exact_string(entry.value)},
+                                      {"value", ex_to<numeric>(entry.value.evalf()).to_double()},
+                                      {"origin", "given"}};
         json e;
         const ex v = ex(a.tan_symbol).subs(d.point.substitutions());
         e["exact"] = exact_string(v);

@@ -13,9 +13,9 @@ using namespace GiNaC;
 
 namespace {
 
-const std::set<std::string> kGreek = {"alpha", "beta",  "gamma", "delta", "epsilon", "zeta",  "eta",   "theta",
-                                      "iota",  "kappa", "lambda", "mu",   "nu",      "xi",    "pi",    "rho",
-                                      "sigma", "tau",   "upsilon", "phi", "chi",     "psi",   "omega"};
+const std::set<std::string> kGreek = {"alpha", "beta",  "gamma",   "delta", "epsilon", "zeta", "eta",  "theta",
+                                      "iota",  "kappa", "lambda",  "mu",    "nu",      "xi",   "pi",   "rho",
+                                      "sigma", "tau",   "upsilon", "phi",   "chi",     "psi",  "omega"};
 
 // A model name in math mode: Greek letters as commands, a trailing number as a
 // subscript (alpha2 -> \alpha_{2}, c1 -> c_{1}).
@@ -26,7 +26,9 @@ std::string tex_name(const std::string& name) {
     return kGreek.count(name) ? "\\" + name : name;
 }
 // tan of an angle parameter: \tan\alpha, \tan phi0.
-std::string tex_tan(const std::string& angle) { return "\\tan" + std::string(kGreek.count(angle) ? "" : " ") + tex_name(angle); }
+std::string tex_tan(const std::string& angle) {
+    return "\\tan" + std::string(kGreek.count(angle) ? "" : " ") + tex_name(angle);
+}
 
 // ---------------------------------------------------------------------------
 // Width estimate of a piece of math LaTeX, in points at 10pt.
@@ -42,7 +44,10 @@ struct WidthScanner {
     double arg(double scale) {
         while (i < s.size() && s[i] == ' ') ++i;
         if (i >= s.size()) return 0;
-        if (s[i] == '{') { ++i; return group(scale); }
+        if (s[i] == '{') {
+            ++i;
+            return group(scale);
+        }
         return item(scale);
     }
     double item(double scale) {
@@ -50,10 +55,16 @@ struct WidthScanner {
         if (ch == '\\') {
             std::size_t j = i + 1;
             while (j < s.size() && std::isalpha(static_cast<unsigned char>(s[j]))) ++j;
-            if (j == i + 1) { i += 2; return 3 * scale; }  // "\," "\!" ...
+            if (j == i + 1) {
+                i += 2;
+                return 3 * scale;
+            }  // "\," "\!" ...
             const std::string cmd = s.substr(i + 1, j - i - 1);
             i = j;
-            if (cmd == "frac") { double a = arg(scale), b = arg(scale); return std::max(a, b) + 3 * scale; }
+            if (cmd == "frac") {
+                double a = arg(scale), b = arg(scale);
+                return std::max(a, b) + 3 * scale;
+            }
             if (cmd == "sqrt") return arg(scale) + 10 * scale;
             if (cmd == "mbox" || cmd == "operatorname" || cmd == "mathrm") return arg(scale) * 0.95;
             if (cmd == "dot" || cmd == "ddot" || cmd == "bar" || cmd == "hat") return arg(scale);
@@ -67,12 +78,26 @@ struct WidthScanner {
         }
         ++i;
         switch (ch) {
-            case '{': return group(scale);
-            case '^': case '_': return arg(scale * 0.72);
-            case ' ': case '&': return 0;
-            case '+': case '-': case '=': return (scale < 1 ? 8 : 17) * scale;
-            case '(': case ')': case '[': case ']': case ',': return 4.5 * scale;
-            default: return 5.6 * scale;
+            case '{':
+                return group(scale);
+            case '^':
+            case '_':
+                return arg(scale * 0.72);
+            case ' ':
+            case '&':
+                return 0;
+            case '+':
+            case '-':
+            case '=':
+                return (scale < 1 ? 8 : 17) * scale;
+            case '(':
+            case ')':
+            case '[':
+            case ']':
+            case ',':
+                return 4.5 * scale;
+            default:
+                return 5.6 * scale;
         }
     }
 };
@@ -87,7 +112,8 @@ double width_of(const std::string& s) {
 const double kLineWidth = 460;  // estimate units; the estimate is conservative (\textwidth is about 480pt)
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-    for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+    for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+        s.replace(p, from.size(), to);
     return s;
 }
 
@@ -95,14 +121,36 @@ std::string escape_text(const std::string& t) {
     std::string out;
     bool math = false;
     for (char ch : t) {
-        if (ch == '$') { math = !math; out += ch; continue; }
-        if (math) { out += ch; continue; }
+        if (ch == '$') {
+            math = !math;
+            out += ch;
+            continue;
+        }
+        if (math) {
+            out += ch;
+            continue;
+        }
         switch (ch) {
-            case '&': case '%': case '#': case '_': case '{': case '}': out += '\\'; out += ch; break;
-            case '~': out += "\\textasciitilde{}"; break;
-            case '^': out += "\\textasciicircum{}"; break;
-            case '\\': out += "\\textbackslash{}"; break;
-            default: out += ch;
+            case '&':
+            case '%':
+            case '#':
+            case '_':
+            case '{':
+            case '}':
+                out += '\\';
+                out += ch;
+                break;
+            case '~':
+                out += "\\textasciitilde{}";
+                break;
+            case '^':
+                out += "\\textasciicircum{}";
+                break;
+            case '\\':
+                out += "\\textbackslash{}";
+                break;
+            default:
+                out += ch;
         }
     }
     return out;
@@ -122,7 +170,10 @@ public:
         for (const auto& f : m.functions())
             for (int k = 0; k <= m.max_derivative(f.name); ++k) {
                 std::string t = tex_name(f.name);
-                t = k == 0 ? t : k == 1 ? "\\dot{" + t + "}" : k == 2 ? "\\ddot{" + t + "}" : t + "^{(" + std::to_string(k) + ")}";
+                t = k == 0   ? t
+                    : k == 1 ? "\\dot{" + t + "}"
+                    : k == 2 ? "\\ddot{" + t + "}"
+                             : t + "^{(" + std::to_string(k) + ")}";
                 rename_[m.derivative_symbol(f.name, k)] = realsymbol("d" + std::to_string(k) + f.name, t);
             }
     }
@@ -192,14 +243,20 @@ private:
         if (it != factor_of_.end()) return it->second;
         if (allow_sign) {
             auto neg = factor_of_.find((-key).expand());
-            if (neg != factor_of_.end()) { sign = -1; return neg->second; }
+            if (neg != factor_of_.end()) {
+                sign = -1;
+                return neg->second;
+            }
         }
         ex stored = key;
         if (allow_sign) {  // prefer a positive constant term
             exmap zero;
             for (const auto& sym : symbols_in(key)) zero[sym] = 0;
             const ex c0 = key.subs(zero);
-            if (is_a<numeric>(c0) && ex_to<numeric>(c0).is_negative()) { stored = (-key).expand(); sign = -1; }
+            if (is_a<numeric>(c0) && ex_to<numeric>(c0).is_negative()) {
+                stored = (-key).expand();
+                sign = -1;
+            }
         }
         const int index = static_cast<int>(factors_.size()) + 1;
         realsymbol D("D" + std::to_string(index), "D_{" + std::to_string(index) + "}");
@@ -226,19 +283,24 @@ private:
         if (is_a<power>(e)) {
             const ex base = e.op(0), expo = e.op(1);
             const bool positive_integer = is_a<numeric>(expo) && ex_to<numeric>(expo).is_pos_integer();
-            if (!positive_integer && is_a<add>(base) && base.nops() > 1) return name_factor_power(name_factors(base), expo);
+            if (!positive_integer && is_a<add>(base) && base.nops() > 1)
+                return name_factor_power(name_factors(base), expo);
             if (!positive_integer && is_a<mul>(base)) {  // radicands: name their polynomial factors
                 ex prod = 1;
                 for (const ex& f : canonical_operands(base)) {
-                    if (is_a<add>(f)) prod *= name_factor_power(name_factors(f), 1);
-                    else if (is_a<power>(f) && is_a<add>(f.op(0))) prod *= name_factor_power(name_factors(f.op(0)), f.op(1));
-                    else prod *= name_factors(f);
+                    if (is_a<add>(f))
+                        prod *= name_factor_power(name_factors(f), 1);
+                    else if (is_a<power>(f) && is_a<add>(f.op(0)))
+                        prod *= name_factor_power(name_factors(f.op(0)), f.op(1));
+                    else
+                        prod *= name_factors(f);
                 }
                 return pow(prod, expo);
             }
         }
         if (e.nops() == 0) return e;
-        if (is_a<add>(e) || is_a<mul>(e)) {  // canonical order, so that D_1, D_2, ... are numbered the same on every run
+        if (is_a<add>(e) ||
+            is_a<mul>(e)) {  // canonical order, so that D_1, D_2, ... are numbered the same on every run
             ex r = is_a<add>(e) ? ex(0) : ex(1);
             for (const ex& x : canonical_operands(e)) r = is_a<add>(e) ? r + name_factors(x) : r * name_factors(x);
             return r;
@@ -253,8 +315,9 @@ private:
 
     static bool polynomial_factor(const ex& f) {
         if (is_a<symbol>(f)) return true;
-        return is_a<power>(f) && is_a<symbol>(f.op(0)) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_pos_integer() &&
-               !ex_to<symbol>(f.op(0)).get_name().empty() && ex_to<symbol>(f.op(0)).get_name()[0] != 'D';
+        return is_a<power>(f) && is_a<symbol>(f.op(0)) && is_a<numeric>(f.op(1)) &&
+               ex_to<numeric>(f.op(1)).is_pos_integer() && !ex_to<symbol>(f.op(0)).get_name().empty() &&
+               ex_to<symbol>(f.op(0)).get_name()[0] != 'D';
     }
     static bool is_named(const ex& f) {
         return is_a<symbol>(f) && ex_to<symbol>(f).get_name().size() > 1 && ex_to<symbol>(f).get_name()[0] == 'D' &&
@@ -287,16 +350,24 @@ private:
             ex poly = 1, rest = 1;
             const exvector fs = is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t};
             for (const ex& f : fs) {
-                if (is_a<numeric>(f)) coef *= ex_to<numeric>(f);
-                else if (polynomial_factor(f) && !is_named(f)) poly *= f;
-                else rest *= f;
+                if (is_a<numeric>(f))
+                    coef *= ex_to<numeric>(f);
+                else if (polynomial_factor(f) && !is_named(f))
+                    poly *= f;
+                else
+                    rest *= f;
             }
             for (auto& g : groups)
-                if (g.rest.is_equal(rest)) { g.terms.push_back({coef, poly}); return; }
+                if (g.rest.is_equal(rest)) {
+                    g.terms.push_back({coef, poly});
+                    return;
+                }
             groups.push_back({rest, {{coef, poly}}});
         };
-        if (is_a<add>(e)) for (const ex& t : canonical_operands(e)) add_term(t);
-        else add_term(e);
+        if (is_a<add>(e))
+            for (const ex& t : canonical_operands(e)) add_term(t);
+        else
+            add_term(e);
         std::vector<std::string> out;
         for (std::size_t g = 0; g < groups.size(); ++g) {
             Group& G = groups[g];
@@ -310,7 +381,9 @@ private:
                 return da < db;  // terms arrive in canonical order
             });
             numeric content = 0;
-            for (const auto& [c, p] : G.terms) content = content.is_zero() ? abs(c) : gcd(content.numer(), c.numer()) / lcm(content.denom(), c.denom());
+            for (const auto& [c, p] : G.terms)
+                content =
+                    content.is_zero() ? abs(c) : gcd(content.numer(), c.numer()) / lcm(content.denom(), c.denom());
             if (G.terms[0].first.is_negative()) content = -content;
             const ex prefix = abs(content) * G.rest;
             std::string head;
@@ -367,7 +440,10 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
     body << "Unknown $2\\pi$-periodic functions of $\\tau$:";
     bool first = true;
     for (const auto& f : m.functions())
-        if (f.unknown) { body << (first ? " $" : ", $") << tex_name(f.name) << "$"; first = false; }
+        if (f.unknown) {
+            body << (first ? " $" : ", $") << tex_name(f.name) << "$";
+            first = false;
+        }
     body << ". Dots denote $d/d\\tau$. The equations (each $=0$) are\n";
     {
         std::vector<std::string> lines;
@@ -382,16 +458,17 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
             std::string tuned;
             for (const auto& t : m.tunings())
                 if (t.function == f.name) {
-                    tuned = " + \\sum_{j\\ge 2}" + eta + "^{j}\\sum_{k\\ge " + std::to_string(t.min_harmonic) + "}\\bigl(" +
-                            tex_name(f.name) + "_{j,k}^{c}\\cos k\\tau + " + tex_name(f.name) + "_{j,k}^{s}\\sin k\\tau\\bigr)";
+                    tuned = " + \\sum_{j\\ge 2}" + eta + "^{j}\\sum_{k\\ge " + std::to_string(t.min_harmonic) +
+                            "}\\bigl(" + tex_name(f.name) + "_{j,k}^{c}\\cos k\\tau + " + tex_name(f.name) +
+                            "_{j,k}^{s}\\sin k\\tau\\bigr)";
                     body << "";
                 }
             body << "\\[ " << tex_name(f.name) << "(\\tau) = " << P.tex(P.renamed(f.fixed_part)) << tuned << " \\]\n";
             for (const auto& t : m.tunings())
                 if (t.function == f.name)
-                    body << "where, at every order, the harmonics $k\\ge " << t.min_harmonic << "$ of $" << tex_name(f.name)
-                         << "$ are fixed by requiring the harmonics $k\\ge " << t.min_harmonic << "$ of $" << tex_name(t.output)
-                         << "$ to vanish (tuning).\n";
+                    body << "where, at every order, the harmonics $k\\ge " << t.min_harmonic << "$ of $"
+                         << tex_name(f.name) << "$ are fixed by requiring the harmonics $k\\ge " << t.min_harmonic
+                         << "$ of $" << tex_name(t.output) << "$ to vanish (tuning).\n";
         }
     body << notation.model_remark;
     body << "All series are expanded as $x(\\tau) = \\sum_{j=0}^{" << d.order << "} " << eta
@@ -441,17 +518,22 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
                         lines.push_back(P.equation(cn, c));
                     }
                 }
-                out << "$" << tex_name(name) << "_{" << j << "}(\\tau) = " << (expansion.empty() ? "0" : expansion) << "$";
-                if (lines.empty()) { out << ".\n\n"; continue; }
+                out << "$" << tex_name(name) << "_{" << j << "}(\\tau) = " << (expansion.empty() ? "0" : expansion)
+                    << "$";
+                if (lines.empty()) {
+                    out << ".\n\n";
+                    continue;
+                }
                 // One align* per coefficient: TeX keeps a whole align* in memory, and
                 // one block of all coefficients exceeds its capacity at K = 6.
                 out << ", with\n";
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
             if (m.velocity() && j < static_cast<int>(d.mean_velocity.size()) && !d.mean_velocity[j].is_zero()) {
-                out << "Mean velocity term: $\\langle " << tex_name(*m.velocity()) << "_{" << j << "}\\rangle = "
-                    << coefficient_name(*m.velocity(), j, 0, true) << "$"
-                    << (notation.mean_velocity_remarks.count(j) ? " (" + notation.mean_velocity_remarks.at(j) + ")" : "")
+                out << "Mean velocity term: $\\langle " << tex_name(*m.velocity()) << "_{" << j
+                    << "}\\rangle = " << coefficient_name(*m.velocity(), j, 0, true) << "$"
+                    << (notation.mean_velocity_remarks.count(j) ? " (" + notation.mean_velocity_remarks.at(j) + ")"
+                                                                : "")
                     << ".\n\n";
             }
         }
@@ -469,8 +551,8 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
                 std::vector<std::string> lines;
                 for (unsigned r = 0; r < M.rows(); ++r)
                     for (unsigned c = 0; c < M.cols(); ++c)
-                        lines.push_back(P.equation("(" + notation.tuning_matrix + "_{" + std::to_string(k) + "})_{" + std::to_string(r + 1) +
-                                                       std::to_string(c + 1) + "}",
+                        lines.push_back(P.equation("(" + notation.tuning_matrix + "_{" + std::to_string(k) + "})_{" +
+                                                       std::to_string(r + 1) + std::to_string(c + 1) + "}",
                                                    M(r, c)));
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             }
@@ -479,26 +561,29 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
             const std::string sub = "_{" + notation.forcing_subscript + "}";
             const std::string rho = "\\rho" + sub, phi = "\\phi" + sub;
             out << "\\section{Driving force}\n";
-            out << "At first order $" << tex_name(*m.forcing()) << "_{1} = " << P.tex(P.renamed(m.forcing_scale())) << rho
-                << "\\sin(\\tau - " << phi << ")$ with\n\\begin{align*}\n";
+            out << "At first order $" << tex_name(*m.forcing()) << "_{1} = " << P.tex(P.renamed(m.forcing_scale()))
+                << rho << "\\sin(\\tau - " << phi << ")$ with\n\\begin{align*}\n";
             out << P.equation(rho, d.rho);
             if (is_a<function>(d.phi) && d.phi.nops() == 2) {
-                out << "\\\\\n" << phi << " &= \\operatorname{atan2}(\\phi^{s}" << sub << ", \\phi^{c}" << sub << ")\\\\\n";
+                out << "\\\\\n"
+                    << phi << " &= \\operatorname{atan2}(\\phi^{s}" << sub << ", \\phi^{c}" << sub << ")\\\\\n";
                 out << P.equation("\\phi^{s}" + sub, d.phi.op(0)) << "\\\\\n";
                 out << P.equation("\\phi^{c}" + sub, d.phi.op(1)) << "\n";
             } else {
                 out << "\\\\\n" << P.equation(phi, d.phi) << "\n";
             }
             out << "\\end{align*}\n";
-            out << "The first-harmonic amplitude of $" << tex_name(*m.forcing()) << "$ is $" << P.tex(P.renamed(m.forcing_scale()))
-                << " r_0$, $r_0 = \\sum_j r_j " << eta << "^{j}$:\n";
+            out << "The first-harmonic amplitude of $" << tex_name(*m.forcing()) << "$ is $"
+                << P.tex(P.renamed(m.forcing_scale())) << " r_0$, $r_0 = \\sum_j r_j " << eta << "^{j}$:\n";
             std::vector<std::string> lines;
             for (std::size_t j = 0; j < d.forcing_amplitude.size(); ++j)
-                if (!d.forcing_amplitude[j].is_zero()) lines.push_back(P.equation("r_{" + std::to_string(j) + "}", d.forcing_amplitude[j]));
+                if (!d.forcing_amplitude[j].is_zero())
+                    lines.push_back(P.equation("r_{" + std::to_string(j) + "}", d.forcing_amplitude[j]));
             for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
             lines.clear();
             for (std::size_t j = 0; j < d.eta_of_r0.size(); ++j)
-                if (!d.eta_of_r0[j].is_zero()) lines.push_back(P.equation("a_{" + std::to_string(j) + "}", d.eta_of_r0[j]));
+                if (!d.eta_of_r0[j].is_zero())
+                    lines.push_back(P.equation("a_{" + std::to_string(j) + "}", d.eta_of_r0[j]));
             if (!lines.empty()) {
                 out << "Reversion: $" << eta << " = \\sum_j a_j r_0^{j}$ with\n";
                 for (const auto& line : lines) out << "\\begin{align*}\n" << line << "\n\\end{align*}\n";
@@ -507,12 +592,14 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
         if (m.reversal() && !d.omega_inv.empty()) {
             const std::string p = tex_name(m.reversal()->parameter);
             out << "\\section{Reversal}\n";
-            out << "The mean velocity changes sign at $" << p << "_{\\mathrm{inv}} = \\sum_p " << eta << "^{p}\\delta_{p}$ (with $"
-                << tex_name(m.reversal()->eliminated) << " = " << P.tex(P.renamed(m.reversal()->elimination)) << "$)"
-                << (d.omega_inv_exact ? "" : " (not exact)") << ":\n";
+            out << "The mean velocity changes sign at $" << p << "_{\\mathrm{inv}} = \\sum_p " << eta
+                << "^{p}\\delta_{p}$ (with $" << tex_name(m.reversal()->eliminated) << " = "
+                << P.tex(P.renamed(m.reversal()->elimination)) << "$)" << (d.omega_inv_exact ? "" : " (not exact)")
+                << ":\n";
             std::vector<std::string> lines;
             for (std::size_t q = 0; q < d.omega_inv.size(); ++q)
-                if (!d.omega_inv[q].is_zero()) lines.push_back(P.equation("\\delta_{" + std::to_string(q) + "}", d.omega_inv[q]));
+                if (!d.omega_inv[q].is_zero())
+                    lines.push_back(P.equation("\\delta_{" + std::to_string(q) + "}", d.omega_inv[q]));
             out << "\\begin{align*}\n";
             for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
             out << "\\end{align*}\n";
@@ -524,8 +611,8 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
             out << "\\section{Errata}\n";
             out << "\\begin{enumerate}\n";
             for (const Erratum& e : annotations.errata) {
-                out << "\\item \\textbf{" << escape_text(e.what) << ".} Printed:\n\\[ " << e.printed_latex << " \\]\nEngine:\n\\[ "
-                    << e.engine_latex << " \\]\n";
+                out << "\\item \\textbf{" << escape_text(e.what) << ".} Printed:\n\\[ " << e.printed_latex
+                    << " \\]\nEngine:\n\\[ " << e.engine_latex << " \\]\n";
                 if (!e.note.empty()) out << escape_text(e.note) << "\n";
             }
             out << "\\end{enumerate}\n";
@@ -535,7 +622,8 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
     // Factor table (after every expression was prepared).
     std::ostringstream table;
     if (!P.factors().empty()) {
-        table << "\\section{Named factors}\nRecurring polynomial factors of denominators and radicands:\n\\begin{align*}\n";
+        table << "\\section{Named factors}\nRecurring polynomial factors of denominators and "
+                 "radicands:\n\\begin{align*}\n";
         const auto& fs = P.factors();
         for (std::size_t i = 0; i < fs.size(); ++i) {
             // Print each factor as an expanded sum (without further naming).
@@ -545,9 +633,8 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
             if (is_a<add>(poly)) {
                 // Sort terms by total degree for readability.
                 exvector terms = canonical_operands(poly);
-                std::stable_sort(terms.begin(), terms.end(), [](const ex& a, const ex& b) {
-                    return a.nops() < b.nops();
-                });
+                std::stable_sort(terms.begin(), terms.end(),
+                                 [](const ex& a, const ex& b) { return a.nops() < b.nops(); });
                 for (std::size_t t = 0; t < terms.size(); ++t) {
                     std::string s = plain.tex(terms[t]);
                     while (!s.empty() && s[0] == ' ') s.erase(0, 1);
@@ -571,7 +658,8 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
         << escape_text(m.title()) << "\\\\\\large perturbation series to order " << d.order
         << "}\n\\author{generated by bristlebot}\n\\date{}\n"
            "\\begin{document}\n\\maketitle\n"
-        << body.str() << table.str() << "\\section{Series}\n" << series_part.str() << derived.str() << "\\end{document}\n";
+        << body.str() << table.str() << "\\section{Series}\n"
+        << series_part.str() << derived.str() << "\\end{document}\n";
     return doc.str();
 }
 

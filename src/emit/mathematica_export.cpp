@@ -30,8 +30,8 @@ std::string mathematica_export(const Derivation& d) {
     FormulaSyntax s;
     s.open_call = "[";
     s.close_call = "]";
-    s.functions = {{"sin", "Sin"}, {"cos", "Cos"}, {"tan", "Tan"}, {"atan", "ArcTan"}, {"atan2", "ArcTan"},
-                   {"exp", "Exp"}, {"log", "Log"}, {"abs", "Abs"}};
+    s.functions = {{"sin", "Sin"},      {"cos", "Cos"}, {"tan", "Tan"}, {"atan", "ArcTan"},
+                   {"atan2", "ArcTan"}, {"exp", "Exp"}, {"log", "Log"}, {"abs", "Abs"}};
     s.sqrt = "Sqrt";
     s.pi = "Pi";
     s.atan2_x_first = true;
@@ -43,9 +43,11 @@ std::string mathematica_export(const Derivation& d) {
     out << provenance_comment(d, "(* ", " *)", ", ");
     out << "(* Symbolic parameters (model name -> Wolfram symbol):";
     const auto params = free_parameters(d);
-    for (std::size_t i = 0; i < params.size(); ++i) out << (i ? ", " : " ") << params[i].name << " -> " << wolfram_symbol(params[i].name);
+    for (std::size_t i = 0; i < params.size(); ++i)
+        out << (i ? ", " : " ") << params[i].name << " -> " << wolfram_symbol(params[i].name);
     if (params.empty()) out << " none";
-    out << "; small parameter " << m.small().get_name() << " -> " << eta << ", " << m.tau().get_name() << " -> " << tau << ". *)\n"
+    out << "; small parameter " << m.small().get_name() << " -> " << eta << ", " << m.tau().get_name() << " -> " << tau
+        << ". *)\n"
         << "(* Regenerate with: " << regenerate_command(d, "--mathematica FILE.wl") << " *)\n"
         << "(* Load with Get[\"FILE.wl\"]; " << head << "[\"mean_velocity_2\"] is a coefficient. *)\n\n"
         << head << "Order = " << d.order << ";\n"
@@ -61,7 +63,8 @@ std::string mathematica_export(const Derivation& d) {
         bool first = true;
         for (const auto& c : entries) {
             if (c.kind != Kind::Series || c.series != name) continue;
-            const std::string trig = c.k == 0 ? "" : std::string(c.cosine ? "*Cos[" : "*Sin[") + std::to_string(c.k) + "*" + tau + "]";
+            const std::string trig =
+                c.k == 0 ? "" : std::string(c.cosine ? "*Cos[" : "*Sin[") + std::to_string(c.k) + "*" + tau + "]";
             const std::string power = c.j == 0 ? "" : eta + "^" + std::to_string(c.j) + "*";
             out << (first ? "" : " + ") << power << head << "[\"" << c.name << "\"]" << trig;
             first = false;

@@ -16,9 +16,11 @@ namespace {
 // generated code relies on get a trailing '_'.
 std::string matlab_identifier(const std::string& name) {
     static const std::set<std::string> taken = {
-        "break", "case", "catch", "classdef", "continue", "else", "elseif", "end", "for", "function", "global", "if",
-        "otherwise", "parfor", "persistent", "return", "spmd", "switch", "try", "while", "pi", "sqrt", "sin", "cos",
-        "tan", "atan", "atan2", "exp", "log", "abs", "ones", "size", "eps", "i", "j", "c", "p", "f", "x", "v", "one"};
+        "break",    "case",   "catch", "classdef",  "continue", "else",       "elseif", "end",  "for",
+        "function", "global", "if",    "otherwise", "parfor",   "persistent", "return", "spmd", "switch",
+        "try",      "while",  "pi",    "sqrt",      "sin",      "cos",        "tan",    "atan", "atan2",
+        "exp",      "log",    "abs",   "ones",      "size",     "eps",        "i",      "j",    "c",
+        "p",        "f",      "x",     "v",         "one"};
     return taken.count(name) ? name + "_" : name;
 }
 
@@ -62,7 +64,8 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
     c << ", arrays of one size or scalars.\n";
     for (const auto& q : params) c << matlab_identifier(q.name) << " = p." << q.name << ";\n";
     // Constant coefficients take the parameters' shape too.
-    c << "one = " << (params.empty() ? std::string("1") : "ones(size(" + matlab_identifier(params.front().name) + "))") << ";\n";
+    c << "one = " << (params.empty() ? std::string("1") : "ones(size(" + matlab_identifier(params.front().name) + "))")
+      << ";\n";
     for (const auto& e : entries) c << "c." << e.name << " = (" << formula(e.value, syntax) << ") .* one;\n";
     c << "end\n";
     files.push_back({names[0], c.str()});
@@ -89,7 +92,8 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
     v << "function v = " << stem << "_mean_velocity(c, eta)\n"
       << header(d, "v = " + stem + "_mean_velocity(c, eta): sum_j eta^j <v_j>, the mean-velocity series.")
       << "v = 0 .* eta;\n";
-    for (std::size_t j = 0; j < d.mean_velocity.size(); ++j) v << "v = v + eta.^" << j << " .* c.mean_velocity_" << j << ";\n";
+    for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
+        v << "v = v + eta.^" << j << " .* c.mean_velocity_" << j << ";\n";
     v << "end\n";
     files.push_back({names[2], v.str()});
     return files;

@@ -140,32 +140,33 @@ void check_output_path(const std::string& path, bool force) {
     struct stat st {};
     const Kind kind = kind_of(path, st);
     switch (kind) {
-    case Kind::Directory:
-        fail(path, "it is a directory");
-    case Kind::Refused:
-        fail(path, "not a regular file, character device or FIFO");
-    case Kind::Stream:
-        if (access(path.c_str(), W_OK) != 0) fail(path, reason(errno));
-        return;
-    case Kind::Link:
-    case Kind::Regular: {
-        if (!force && !is_standard_stream_name(path))
-            throw UsageError("output file " + path + " exists (use --force to overwrite)");
-        if (kind == Kind::Link) {
-            if (access(path.c_str(), W_OK) != 0 && errno != ENOENT) fail(path, reason(errno));
+        case Kind::Directory:
+            fail(path, "it is a directory");
+        case Kind::Refused:
+            fail(path, "not a regular file, character device or FIFO");
+        case Kind::Stream:
+            if (access(path.c_str(), W_OK) != 0) fail(path, reason(errno));
             return;
+        case Kind::Link:
+        case Kind::Regular: {
+            if (!force && !is_standard_stream_name(path))
+                throw UsageError("output file " + path + " exists (use --force to overwrite)");
+            if (kind == Kind::Link) {
+                if (access(path.c_str(), W_OK) != 0 && errno != ENOENT) fail(path, reason(errno));
+                return;
+            }
+            break;
         }
-        break;
-    }
-    case Kind::Absent:
-        break;
+        case Kind::Absent:
+            break;
     }
     // A new or replaced regular file: its directory must exist and accept
     // a new file (the rename's temporary). Creating one is the only test
     // that is right for root, read-only mounts and /proc alike.
     const fs::path dir = directory_of(path);
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw UsageError("cannot write " + path + ": directory " + dir.string() + " does not exist");
+    if (!fs::is_directory(dir, ec))
+        throw UsageError("cannot write " + path + ": directory " + dir.string() + " does not exist");
     std::string probe;
     const int fd = open_temporary(path, probe);
     ::close(fd);
@@ -197,8 +198,10 @@ void write_output_file(const std::string& path, const std::string& text, bool fo
     check_output_path(path, force);
     struct stat st {};
     const Kind kind = kind_of(path, st);
-    if (kind == Kind::Absent || kind == Kind::Regular) replace_regular_file(path, text);
-    else write_in_place(path, text);
+    if (kind == Kind::Absent || kind == Kind::Regular)
+        replace_regular_file(path, text);
+    else
+        write_in_place(path, text);
 }
 
 void write_stdout(const std::string& text) {

@@ -11,12 +11,66 @@ using namespace GiNaC;
 
 std::string python_identifier(const std::string& name) {
     // Python keywords, and the names this module imports from sympy.
-    static const std::set<std::string> taken = {
-        "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue", "def", "del",
-        "elif", "else", "except", "finally", "for", "from", "global", "if", "import", "in", "is", "lambda", "nonlocal",
-        "not", "or", "pass", "raise", "return", "try", "while", "with", "yield", "Integer", "Rational", "Symbol", "sqrt",
-        "sin", "cos", "tan", "atan", "atan2", "exp", "log", "Abs", "pi", "coefficients", "series", "mean_velocity",
-        "forcing_amplitude", "eta_of_r0", "omega_inv", "rho", "phi", "truncated", "parameters", "order", "small"};
+    static const std::set<std::string> taken = {"False",
+                                                "None",
+                                                "True",
+                                                "and",
+                                                "as",
+                                                "assert",
+                                                "async",
+                                                "await",
+                                                "break",
+                                                "class",
+                                                "continue",
+                                                "def",
+                                                "del",
+                                                "elif",
+                                                "else",
+                                                "except",
+                                                "finally",
+                                                "for",
+                                                "from",
+                                                "global",
+                                                "if",
+                                                "import",
+                                                "in",
+                                                "is",
+                                                "lambda",
+                                                "nonlocal",
+                                                "not",
+                                                "or",
+                                                "pass",
+                                                "raise",
+                                                "return",
+                                                "try",
+                                                "while",
+                                                "with",
+                                                "yield",
+                                                "Integer",
+                                                "Rational",
+                                                "Symbol",
+                                                "sqrt",
+                                                "sin",
+                                                "cos",
+                                                "tan",
+                                                "atan",
+                                                "atan2",
+                                                "exp",
+                                                "log",
+                                                "Abs",
+                                                "pi",
+                                                "coefficients",
+                                                "series",
+                                                "mean_velocity",
+                                                "forcing_amplitude",
+                                                "eta_of_r0",
+                                                "omega_inv",
+                                                "rho",
+                                                "phi",
+                                                "truncated",
+                                                "parameters",
+                                                "order",
+                                                "small"};
     return taken.count(name) ? name + "_" : name;
 }
 
@@ -41,8 +95,10 @@ std::string sympy_value(const ex& e, const FormulaSyntax& syntax) {
     if (is_a<numeric>(e)) {
         const numeric n = ex_to<numeric>(e);
         std::ostringstream o;
-        if (n.is_integer()) o << "Integer(" << n << ")";
-        else o << "Rational(" << n.numer() << ", " << n.denom() << ")";
+        if (n.is_integer())
+            o << "Integer(" << n << ")";
+        else
+            o << "Rational(" << n.numer() << ", " << n.denom() << ")";
         return o.str();
     }
     return formula(e, syntax);
@@ -67,7 +123,8 @@ std::string sympy_export(const Derivation& d) {
         << "small = " << small << "\n";
     out << "# The parameters the derivation left symbolic.\n";
     for (const auto& p : params)
-        out << python_identifier(p.name) << " = Symbol('" << p.name << "', " << (p.positive ? "positive" : "real") << "=True)\n";
+        out << python_identifier(p.name) << " = Symbol('" << p.name << "', " << (p.positive ? "positive" : "real")
+            << "=True)\n";
     out << "parameters = {";
     for (std::size_t i = 0; i < params.size(); ++i)
         out << (i ? ", " : "") << "'" << params[i].name << "': " << python_identifier(params[i].name);
@@ -76,18 +133,21 @@ std::string sympy_export(const Derivation& d) {
     for (const auto& c : entries) out << "coefficients['" << c.name << "'] = " << sympy_value(c.value, syntax) << "\n";
 
     out << "\n# series[f][(j, k)] = (coefficient of cos k tau, of sin k tau) in order j of f.\nseries = {";
-    for (std::size_t i = 0; i < d.series_names.size(); ++i) out << (i ? ", " : "") << "'" << d.series_names[i] << "': {}";
+    for (std::size_t i = 0; i < d.series_names.size(); ++i)
+        out << (i ? ", " : "") << "'" << d.series_names[i] << "': {}";
     out << "}\n";
     using Kind = CoefficientEntry::Kind;
     for (const auto& c : entries)
         if (c.kind == Kind::Series && c.cosine) {
             const std::string stem = c.series + "_" + std::to_string(c.j) + "_";
             out << "series['" << c.series << "'][(" << c.j << ", " << c.k << ")] = (coefficients['" << c.name << "'], "
-                << (c.k > 0 ? "coefficients['" + stem + "sin_" + std::to_string(c.k) + "']" : std::string("Integer(0)")) << ")\n";
+                << (c.k > 0 ? "coefficients['" + stem + "sin_" + std::to_string(c.k) + "']" : std::string("Integer(0)"))
+                << ")\n";
         }
     auto list = [&](const std::string& name, const std::vector<ex>& values) {
         out << name << " = [";
-        for (std::size_t j = 0; j < values.size(); ++j) out << (j ? ", " : "") << "coefficients['" << name << "_" << j << "']";
+        for (std::size_t j = 0; j < values.size(); ++j)
+            out << (j ? ", " : "") << "coefficients['" << name << "_" << j << "']";
         out << "]\n";
     };
     list("mean_velocity", d.mean_velocity);

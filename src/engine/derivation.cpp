@@ -246,7 +246,7 @@ bool rational_point(const Model& m, const ParameterPoint& pt) {
         const ex v = ex(p.symbol).subs(pt.substitutions());
         if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_rational()) {
             // omega = sqrt(xi/lambda) may be irrational while omega^2 is rational.
-            if (!is_a<numeric>(normal(pow(v, 2))) ) return false;
+            if (!is_a<numeric>(normal(pow(v, 2)))) return false;
         }
     }
     for (const auto& a : m.angles()) {
@@ -259,7 +259,8 @@ bool rational_point(const Model& m, const ParameterPoint& pt) {
 }  // namespace
 
 namespace {
-Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPoint& point, const DerivationOptions& options) {
+Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPoint& point,
+                           const DerivationOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Derivation d;
     d.model = model;
@@ -296,7 +297,8 @@ Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPo
             run(FloatRing(point.numeric_substitutions(), options.digits), d, options);
             break;
     }
-    if (options.reversal && model->reversal() && model->velocity() && kind != RingKind::Double && kind != RingKind::Float) {
+    if (options.reversal && model->reversal() && model->velocity() && kind != RingKind::Double &&
+        kind != RingKind::Float) {
         const Reversal& r = *model->reversal();
         const realsymbol* p = model->parameter_symbol(r.parameter);
         const realsymbol* x = model->parameter_symbol(r.eliminated);
@@ -322,8 +324,9 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
     try {
         return derive_in_rings(model, point, options);
     } catch (const IrrationalConstant& e) {
-        throw IrrationalConstant("model '" + model->name() + "': " + e.what() +
-                                 "; the exact coefficient rings need rational constants (derive --numeric works in floating point)");
+        throw IrrationalConstant(
+            "model '" + model->name() + "': " + e.what() +
+            "; the exact coefficient rings need rational constants (derive --numeric works in floating point)");
     }
 }
 

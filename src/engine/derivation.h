@@ -30,8 +30,8 @@ enum class RingKind { Automatic, Symbolic, Exact, Double, Float };
 struct DerivationOptions {
     int order = 4;
     RingKind ring = RingKind::Automatic;
-    unsigned digits = 50;          // Float ring precision
-    bool reversal = true;          // derive omega_inv
+    unsigned digits = 50;  // Float ring precision
+    bool reversal = true;  // derive omega_inv
     // Called after each order j = 0..K of each engine run (stage "series",
     // then "reversal" when the reversal needs a run of its own): progress
     // reports for long runs. Empty: not called.
@@ -51,7 +51,7 @@ struct Derivation {
     std::vector<GiNaC::ex> eta_of_r0;          // coefficient of r0^j in eta(r0)
     std::vector<GiNaC::ex> omega_inv;          // coefficient of eta^p in the reversal value
     bool omega_inv_exact = true;
-    GiNaC::ex rho = 0, phi = 0;                // first-order forcing = scale*rho*sin(tau - phi)
+    GiNaC::ex rho = 0, phi = 0;  // first-order forcing = scale*rho*sin(tau - phi)
     // L(k) for the harmonics used, and for tuned harmonics the response
     // of the first unknown to the tuned ansatz (the paper's Theta_k).
     std::map<int, GiNaC::matrix> operators;

@@ -135,8 +135,10 @@ int ExpressionGraph::compile(const ex& e) {
         // Operands in canonical order, not GiNaC's hash order: floating rings
         // then group sums and products the same way on every run.
         for (const ex& term : canonical_operands(e)) {
-            if (is_constant(term)) constant += term;
-            else n.args.push_back(compile(term));
+            if (is_constant(term))
+                constant += term;
+            else
+                n.args.push_back(compile(term));
         }
         if (!constant.is_zero()) n.args.push_back(compile(constant));
         return add_node(n, e);
@@ -273,9 +275,11 @@ ex ExpressionGraph::linear_coefficient(const ex& expr, int function, int derivat
     try {
         d = d.subs(model_.small() == 0).subs(zero_order_);
     } catch (const std::overflow_error&) {
-        throw ModelError(model_.source() + ": division by zero at the zero-order solution in " + model_.user_string(expr));
+        throw ModelError(model_.source() + ": division by zero at the zero-order solution in " +
+                         model_.user_string(expr));
     } catch (const pole_error&) {
-        throw ModelError(model_.source() + ": division by zero at the zero-order solution in " + model_.user_string(expr));
+        throw ModelError(model_.source() + ": division by zero at the zero-order solution in " +
+                         model_.user_string(expr));
     }
     return normal(model_.angles_to_tangent(d));
 }
@@ -288,7 +292,8 @@ HarmonicOperator ExpressionGraph::harmonic_operator() const {
     std::vector<ex> rows = equation_ex_;
     std::vector<TunedRow> tunings;
     for (const auto& t : m.tunings()) {
-        tunings.push_back(TunedRow{static_cast<int>(rows.size()), m.function_index(t.function), t.min_harmonic, t.output});
+        tunings.push_back(
+            TunedRow{static_cast<int>(rows.size()), m.function_index(t.function), t.min_harmonic, t.output});
         rows.push_back(output_expression(t.output));
     }
     LinearCoefficients coefficients(rows.size());

@@ -44,15 +44,16 @@ enum class NodeOp {
 };
 
 struct GraphNode {
-    explicit GraphNode(NodeOp o, std::vector<int> a = {}, GiNaC::ex v = 0) : op(o), args(std::move(a)), value(std::move(v)) {}
+    explicit GraphNode(NodeOp o, std::vector<int> a = {}, GiNaC::ex v = 0)
+        : op(o), args(std::move(a)), value(std::move(v)) {}
     NodeOp op;
     std::vector<int> args;
-    GiNaC::ex value = 0;   // Constant, Scale; Pow1p: the exponent
-    int function = -1;     // Function: index into Model::functions
-    int derivative = 0;    // Function: order of the tau-derivative
-    int harmonic = 0;      // Harmonic: k
-    bool sine = false;     // Harmonic: sin (true) or cos
-    int partner = -1;      // Sin <-> Cos
+    GiNaC::ex value = 0;  // Constant, Scale; Pow1p: the exponent
+    int function = -1;    // Function: index into Model::functions
+    int derivative = 0;   // Function: order of the tau-derivative
+    int harmonic = 0;     // Harmonic: k
+    bool sine = false;    // Harmonic: sin (true) or cos
+    int partner = -1;     // Sin <-> Cos
 };
 
 class ExpressionGraph {

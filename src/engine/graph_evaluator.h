@@ -104,9 +104,7 @@ public:
         }
     }
 
-    const Poly& coefficient(int node, std::size_t j) const {
-        return coefficients_[static_cast<std::size_t>(node)][j];
-    }
+    const Poly& coefficient(int node, std::size_t j) const { return coefficients_[static_cast<std::size_t>(node)][j]; }
 
 private:
     Poly compute(const GraphNode& n, std::size_t self, std::size_t j, const FunctionSeries& functions) {
@@ -170,7 +168,8 @@ private:
         }
         for (std::size_t i = 1; i <= j; ++i) {
             const Poly& s = arg(n.args[0], i);
-            if (!s.empty()) r.add_product(s.scaled(ring_->rational(static_cast<long>(i), 1)), arg(static_cast<int>(self), j - i));
+            if (!s.empty())
+                r.add_product(s.scaled(ring_->rational(static_cast<long>(i), 1)), arg(static_cast<int>(self), j - i));
         }
         return r.scaled(ring_->rational(1, static_cast<long>(j)));
     }

@@ -65,7 +65,8 @@ public:
     static Elem times_ik_power(Elem x, long k, int m) { return x * std::pow(std::fabs(static_cast<double>(k)), m); }
     Elem constant(const GiNaC::ex& e) const {
         const GiNaC::ex v = e.subs(values_).evalf();
-        if (!GiNaC::is_a<GiNaC::numeric>(v)) throw InternalError("a constant of the model is not numeric in the magnitude ring");
+        if (!GiNaC::is_a<GiNaC::numeric>(v))
+            throw InternalError("a constant of the model is not numeric in the magnitude ring");
         return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)).to_double();
     }
     Elem rational(long p, long q) const { return std::fabs(static_cast<double>(p) / static_cast<double>(q)); }
@@ -80,16 +81,20 @@ private:
 inline double magnitude(const std::complex<double>& x) { return std::abs(x); }
 inline double magnitude(const cln::cl_N& x) { return cln::double_approx(cln::abs(x)); }
 template <class E>
-double magnitude(const E&) { return 0.0; }  // exact rings: not used
+double magnitude(const E&) {
+    return 0.0;
+}  // exact rings: not used
 
 // The unit roundoff u of a floating ring (at least 1e-300, what a double
 // can hold: a weaker check for --digits beyond ~300, never a false one).
 template <class Ring>
 double unit_roundoff(const Ring& ring) {
-    if constexpr (std::is_same_v<typename Ring::Elem, std::complex<double>>) return std::ldexp(1.0, -53);
+    if constexpr (std::is_same_v<typename Ring::Elem, std::complex<double>>)
+        return std::ldexp(1.0, -53);
     else if constexpr (std::is_same_v<typename Ring::Elem, cln::cl_N>)
         return std::max(std::pow(10.0, 1.0 - static_cast<double>(ring.digits())), 1e-300);
-    else return 0.0;
+    else
+        return 0.0;
 }
 
 template <class Ring>
@@ -99,14 +104,18 @@ public:
     using Poly = TrigPoly<Ring>;
 
     PerturbationEngine(const ExpressionGraph& graph, Ring ring)
-        : graph_(graph), ring_(std::move(ring)), operator_(graph.harmonic_operator()), evaluator_(graph_, ring_),
+        : graph_(graph),
+          ring_(std::move(ring)),
+          operator_(graph.harmonic_operator()),
+          evaluator_(graph_, ring_),
           magnitude_ring_(ring_.values()) {
         if constexpr (floating) magnitude_evaluator_.emplace(graph_, magnitude_ring_);
         const Model& m = graph.model();
         functions_.resize(m.functions().size());
         magnitudes_.resize(m.functions().size());
         for (std::size_t f = 0; f < m.functions().size(); ++f)
-            if (!m.functions()[f].unknown) ansatz_mask_.emplace(f, graph.dependencies(graph.ansatz(static_cast<int>(f))));
+            if (!m.functions()[f].unknown)
+                ansatz_mask_.emplace(f, graph.dependencies(graph.ansatz(static_cast<int>(f))));
         if constexpr (!Ring::exact) rounding_depth_ = longest_path();
     }
 
@@ -205,8 +214,9 @@ private:
         const std::string where = identically ? "for every parameter value" : "at this parameter point";
         const std::string d = "det L(" + std::to_string(k) + ") = " + m.user_string(det) + " vanishes " + where;
         if (k == 0)
-            throw EngineError(m.source() + ": the mean of the solution is undetermined: the operator of harmonic 0 is singular (" + d +
-                              ", so no term fixes the mean)");
+            throw EngineError(m.source() +
+                              ": the mean of the solution is undetermined: the operator of harmonic 0 is singular (" +
+                              d + ", so no term fixes the mean)");
         throw EngineError(m.source() + ": resonance at harmonic " + std::to_string(k) + ": " + d +
                           ", so the periodic solution is not unique (harmonics up to " +
                           std::to_string(std::max(1, m.max_written_harmonic())) + "*order are checked)");
@@ -281,11 +291,14 @@ private:
         if constexpr (floating) {
             const double H = static_cast<double>(std::max(1, m.max_written_harmonic())) * static_cast<double>(j + 1);
             const double M = std::max(static_cast<double>(widest_sum_), static_cast<double>(j + 1) * 2.0 * (H + 1.0));
-            gamma = 8.0 * static_cast<double>(rounding_depth_ + 4) * static_cast<double>(j + 1) * M * unit_roundoff(ring_);
+            gamma =
+                8.0 * static_cast<double>(rounding_depth_ + 4) * static_cast<double>(j + 1) * M * unit_roundoff(ring_);
         }
         auto nonzero = [&](const Elem& value, double size) {
-            if constexpr (floating) return magnitude(value) > gamma * size;
-            else return !Ring::is_zero(value);
+            if constexpr (floating)
+                return magnitude(value) > gamma * size;
+            else
+                return !Ring::is_zero(value);
         };
         for (std::size_t i = 0; i < graph_.equations().size(); ++i) {
             const Poly& e = equation(i, j);
@@ -320,8 +333,11 @@ private:
         for (std::size_t k = 0; k < p.size(); ++k) {
             if (Ring::is_zero(p[k])) continue;
             const GiNaC::ex x = Ring::to_ex(p[k]);
-            if (k == 0) sum += GiNaC::real_part(x);
-            else sum += 2 * GiNaC::real_part(x) * cos(static_cast<int>(k) * tau) - 2 * GiNaC::imag_part(x) * sin(static_cast<int>(k) * tau);
+            if (k == 0)
+                sum += GiNaC::real_part(x);
+            else
+                sum += 2 * GiNaC::real_part(x) * cos(static_cast<int>(k) * tau) -
+                       2 * GiNaC::imag_part(x) * sin(static_cast<int>(k) * tau);
         }
         return sum;
     }
@@ -347,7 +363,8 @@ private:
         s.inverse_denominator = ring_.constant(1 / inv.denominator);
         for (unsigned c = 0; c < inv.numerator.rows(); ++c) {
             s.numerator.emplace_back();
-            for (unsigned r = 0; r < inv.numerator.cols(); ++r) s.numerator.back().push_back(ring_.constant(inv.numerator(c, r)));
+            for (unsigned r = 0; r < inv.numerator.cols(); ++r)
+                s.numerator.back().push_back(ring_.constant(inv.numerator(c, r)));
         }
         return solvers_.emplace(k, std::move(s)).first->second;
     }

@@ -108,8 +108,10 @@ std::string print_add(const ex& e) {
     });
     std::string out;
     for (const auto& t : terms) {
-        if (out.empty()) out = t;
-        else out += (t[0] == '-' ? "" : "+") + t;
+        if (out.empty())
+            out = t;
+        else
+            out += (t[0] == '-' ? "" : "+") + t;
     }
     return out;
 }
@@ -168,9 +170,12 @@ std::string latex_mul(const exvector& factors) {
     for (const ex& f : factors) {
         ex base, expo;
         if (!split_factor(f, coeff, base, expo)) continue;
-        if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative()) den.push_back(latex_power(base, -expo));
-        else if (is_a<add>(base) && expo.is_equal(1)) num.push_back("\\left(" + latex(base) + "\\right)");
-        else num.push_back(latex_power(base, expo));
+        if (is_a<numeric>(expo) && ex_to<numeric>(expo).is_negative())
+            den.push_back(latex_power(base, -expo));
+        else if (is_a<add>(base) && expo.is_equal(1))
+            num.push_back("\\left(" + latex(base) + "\\right)");
+        else
+            num.push_back(latex_power(base, expo));
     }
     if (!coeff.is_real() || !coeff.is_rational()) {  // a float or complex coefficient: a plain factor
         num.insert(num.begin(), "\\left(" + latex_numeric(coeff) + "\\right)");
@@ -204,8 +209,8 @@ std::string latex_add(const ex& e) {
 }
 
 std::string latex_function(const ex& e) {
-    static const std::map<std::string, std::string> names = {
-        {"sin", "\\sin"}, {"cos", "\\cos"}, {"tan", "\\tan"}, {"atan", "\\arctan"}, {"exp", "\\exp"}, {"log", "\\log"}};
+    static const std::map<std::string, std::string> names = {{"sin", "\\sin"},     {"cos", "\\cos"}, {"tan", "\\tan"},
+                                                             {"atan", "\\arctan"}, {"exp", "\\exp"}, {"log", "\\log"}};
     const std::string name = ex_to<function>(e).get_name();
     std::string args;
     for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + latex(e.op(i));

@@ -20,11 +20,13 @@ namespace {
 // GiNaC's other function names (a parameter named like a function would
 // shadow it in some places and not in others).
 const std::set<std::string>& reserved_names() {
-    static const std::set<std::string> names{
-        "Pi", "I", "Euler", "Catalan", "pi", "tau", "sin", "cos", "tan", "exp", "log", "sqrt", "pow", "abs",
-        "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "lgamma", "tgamma",
-        "beta", "psi", "zeta", "factorial", "binomial", "csgn", "step", "Li", "Li2", "Order", "conjugate",
-        "real_part", "imag_part", "eta_", "H", "G", "S", "zetaderiv", "lst", "diff", "series"};
+    static const std::set<std::string> names{"Pi",    "I",         "Euler",     "Catalan",   "pi",     "tau",  "sin",
+                                             "cos",   "tan",       "exp",       "log",       "sqrt",   "pow",  "abs",
+                                             "asin",  "acos",      "atan",      "atan2",     "sinh",   "cosh", "tanh",
+                                             "asinh", "acosh",     "atanh",     "lgamma",    "tgamma", "beta", "psi",
+                                             "zeta",  "factorial", "binomial",  "csgn",      "step",   "Li",   "Li2",
+                                             "Order", "conjugate", "real_part", "imag_part", "eta_",   "H",    "G",
+                                             "S",     "zetaderiv", "lst",       "diff",      "series"};
     return names;
 }
 
@@ -50,8 +52,10 @@ std::string quote(const std::string& text) {
     std::string out;
     for (char c : text) {
         const unsigned char u = static_cast<unsigned char>(c);
-        if (u >= 32 && u < 127) out += c;
-        else out += '?';
+        if (u >= 32 && u < 127)
+            out += c;
+        else
+            out += '?';
         if (out.size() >= 60) return "'" + out + "...'";
     }
     return "'" + out + "'";
@@ -146,7 +150,9 @@ private:
             const std::size_t b = i;
             if (i < s.rest.size() && identifier_start(s.rest[i]))
                 while (i < s.rest.size() && identifier_char(s.rest[i])) ++i;
-            if (i == b) r.fail(s.line, s.keyword + ": expected " + what + (done() ? " at the end" : " at " + quote(s.rest.substr(i))));
+            if (i == b)
+                r.fail(s.line,
+                       s.keyword + ": expected " + what + (done() ? " at the end" : " at " + quote(s.rest.substr(i))));
             return s.rest.substr(b, i - b);
         }
         bool accept(const std::string& literal) {
@@ -193,7 +199,10 @@ private:
     };
 
     void declare_name(const std::string& name, int line, const std::string& kind) {
-        if (reserved_names().count(name)) fail(line, "'" + name + "' is a reserved name (a constant, a function or tau): choose another name for this " + kind);
+        if (reserved_names().count(name))
+            fail(line, "'" + name +
+                           "' is a reserved name (a constant, a function or tau): choose another name for this " +
+                           kind);
         if (name.find("__") != std::string::npos || name.back() == '_')
             fail(line, "'" + name + "': names may not contain '__' or end in '_' (reserved for internal symbols)");
         auto it = declared_.find(name);
@@ -218,7 +227,8 @@ private:
             }
             c.end();
         } else if (k == "small") {
-            if (small_line_) fail(s.line, "small: a second 'small' statement (line " + std::to_string(small_line_) + ")");
+            if (small_line_)
+                fail(s.line, "small: a second 'small' statement (line " + std::to_string(small_line_) + ")");
             const std::string n = c.name("the name of the small parameter");
             c.end();
             declare_name(n, s.line, "small parameter");
@@ -284,9 +294,12 @@ private:
             const long k2 = c.integer();
             c.expect("vanish");
             c.end();
-            if (k1 != k2) fail(s.line, "tune: both harmonic bounds must agree (" + std::to_string(k1) + " and " + std::to_string(k2) + ")");
+            if (k1 != k2)
+                fail(s.line, "tune: both harmonic bounds must agree (" + std::to_string(k1) + " and " +
+                                 std::to_string(k2) + ")");
             if (k1 < 1) fail(s.line, "tune: the harmonic bound must be >= 1");
-            if (k1 > ModelLimits::max_harmonic) fail(s.line, "tune: the harmonic bound is larger than " + std::to_string(ModelLimits::max_harmonic));
+            if (k1 > ModelLimits::max_harmonic)
+                fail(s.line, "tune: the harmonic bound is larger than " + std::to_string(ModelLimits::max_harmonic));
             t.min_harmonic = static_cast<int>(k1);
             m_.tunings_.push_back(t);
             tuning_lines_.push_back(s.line);
@@ -350,9 +363,13 @@ private:
                 while (p < t.size() && t[p] == '\'') ++p;
                 if (p > j && s.keyword != "model") {
                     const std::string n = t.substr(i, j - i);
-                    if (!highest.count(n)) fail(s.line, quote(n + std::string(p - j, '\'')) + ": " + n + " is not a function of tau (declare it with 'unknown' or 'ansatz')");
+                    if (!highest.count(n))
+                        fail(s.line, quote(n + std::string(p - j, '\'')) + ": " + n +
+                                         " is not a function of tau (declare it with 'unknown' or 'ansatz')");
                     const int m = static_cast<int>(p - j);
-                    if (m > ModelLimits::max_derivative) fail(s.line, "derivative of order " + std::to_string(m) + " of " + n + " (at most " + std::to_string(ModelLimits::max_derivative) + ")");
+                    if (m > ModelLimits::max_derivative)
+                        fail(s.line, "derivative of order " + std::to_string(m) + " of " + n + " (at most " +
+                                         std::to_string(ModelLimits::max_derivative) + ")");
                     highest[n] = std::max(highest[n], m);
                 }
                 i = p;
@@ -380,12 +397,15 @@ private:
             FunctionDecl& f = m_.functions_[static_cast<std::size_t>(m_.function_index(n))];
             if (f.unknown) {
                 if (depends_on_functions(e) || e.has(m_.small_) || e.has(m_.tau_))
-                    fail(s.line, "unknown " + n + ": the zero-order value must be a constant (parameters and numbers only)");
+                    fail(s.line,
+                         "unknown " + n + ": the zero-order value must be a constant (parameters and numbers only)");
                 f.zero_order = e;
             } else {
-                if (depends_on_functions(e)) fail(s.line, "ansatz " + n + ": the ansatz may not depend on functions of tau");
+                if (depends_on_functions(e))
+                    fail(s.line, "ansatz " + n + ": the ansatz may not depend on functions of tau");
                 if (e.subs(m_.small_ == 0).has(m_.tau_))
-                    fail(s.line, "ansatz " + n + ": must be constant at order 0 (tau may appear only multiplied by " + m_.small_.get_name() + ")");
+                    fail(s.line, "ansatz " + n + ": must be constant at order 0 (tau may appear only multiplied by " +
+                                     m_.small_.get_name() + ")");
                 f.fixed_part = e;
             }
         } else if (k == "equation") {
@@ -419,8 +439,8 @@ private:
         std::size_t unknowns = 0;
         for (const auto& f : m_.functions_) unknowns += f.unknown ? 1 : 0;
         if (m_.equations_.size() != unknowns)
-            fail(0, std::to_string(m_.equations_.size()) + " equation" + (m_.equations_.size() == 1 ? "" : "s") + " for " +
-                        std::to_string(unknowns) + " unknown function" + (unknowns == 1 ? "" : "s") +
+            fail(0, std::to_string(m_.equations_.size()) + " equation" + (m_.equations_.size() == 1 ? "" : "s") +
+                        " for " + std::to_string(unknowns) + " unknown function" + (unknowns == 1 ? "" : "s") +
                         " (the model needs one equation per unknown)");
         for (std::size_t i = 0; i < m_.tunings_.size(); ++i) {
             const Tuning& t = m_.tunings_[i];
@@ -439,12 +459,17 @@ private:
             fail(forcing_line_, "forcing: '" + *m_.forcing_ + "' is not an output or a function");
         if (m_.reversal_) {
             const Reversal& r = *m_.reversal_;
-            if (!m_.parameter_symbol(r.parameter)) fail(reversal_line_, "reversal: '" + r.parameter + "' is not a parameter");
-            if (!m_.parameter_symbol(r.eliminated)) fail(reversal_line_, "reversal: '" + r.eliminated + "' is not a parameter");
-            if (r.parameter == r.eliminated) fail(reversal_line_, "reversal: the parameter and the eliminated parameter must differ");
-            if (!m_.velocity_) fail(reversal_line_, "reversal: needs a 'velocity' statement (the sign change of its mean)");
+            if (!m_.parameter_symbol(r.parameter))
+                fail(reversal_line_, "reversal: '" + r.parameter + "' is not a parameter");
+            if (!m_.parameter_symbol(r.eliminated))
+                fail(reversal_line_, "reversal: '" + r.eliminated + "' is not a parameter");
+            if (r.parameter == r.eliminated)
+                fail(reversal_line_, "reversal: the parameter and the eliminated parameter must differ");
+            if (!m_.velocity_)
+                fail(reversal_line_, "reversal: needs a 'velocity' statement (the sign change of its mean)");
             if (r.elimination.has(*m_.parameter_symbol(r.eliminated)))
-                fail(reversal_line_, "reversal: the expression for " + r.eliminated + " may not contain " + r.eliminated);
+                fail(reversal_line_,
+                     "reversal: the expression for " + r.eliminated + " may not contain " + r.eliminated);
         }
         if (example_line_) {
             try {
@@ -525,8 +550,9 @@ private:
                     out += sym.get_name();
                 } else if (call) {
                     if (!language_functions().count(n))
-                        fail(line, (declared_.count(n) ? "'" + n + "' is not a function" : "unknown function '" + n + "'") +
-                                       " (functions: sin, cos, exp, log, sqrt)" + where);
+                        fail(line,
+                             (declared_.count(n) ? "'" + n + "' is not a function" : "unknown function '" + n + "'") +
+                                 " (functions: sin, cos, exp, log, sqrt)" + where);
                     out += n;
                 } else if (n == "Pi") {
                     out += n;
@@ -550,7 +576,8 @@ private:
                 while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
                 if (j < text.size() && (text[j] == '.' || identifier_char(text[j])))
                     fail(line, "malformed number '" + text.substr(i, j + 1 - i) + "'" +
-                                   (text[j] == '.' ? " (numbers are exact: write a fraction such as 3/2)" : "") + where);
+                                   (text[j] == '.' ? " (numbers are exact: write a fraction such as 3/2)" : "") +
+                                   where);
                 out += text.substr(i, j - i);
                 i = j;
             } else if (ch == '^') {
@@ -558,7 +585,8 @@ private:
             } else if (ch == '(' || ch == ')') {
                 depth += ch == '(' ? 1 : -1;
                 if (depth < 0) fail(line, "unbalanced ')'" + where);
-                if (depth > ModelLimits::max_nesting) fail(line, "parentheses nested deeper than " + std::to_string(ModelLimits::max_nesting) + where);
+                if (depth > ModelLimits::max_nesting)
+                    fail(line, "parentheses nested deeper than " + std::to_string(ModelLimits::max_nesting) + where);
                 out += ch;
                 ++i;
             } else if (ch == '+' || ch == '-' || ch == '*' || ch == '/' || ch == ',' || space(ch)) {
@@ -569,7 +597,8 @@ private:
             } else {
                 const unsigned char u = static_cast<unsigned char>(ch);
                 fail(line, (u >= 32 && u < 127 ? "unexpected character '" + std::string(1, ch) + "'"
-                                               : "unexpected byte " + std::to_string(u)) + where);
+                                               : "unexpected byte " + std::to_string(u)) +
+                               where);
             }
         }
         if (depth != 0) fail(line, "unbalanced '('" + where);
@@ -599,8 +628,10 @@ private:
             while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
             return text.substr(b, i - b);
         };
-        const std::string bad = "the exponent of '^' must be a rational number such as 3, -2 or (1/2) with numerator and denominator at most " +
-                                std::to_string(ModelLimits::max_exponent) + " in " + quote(text);
+        const std::string bad =
+            "the exponent of '^' must be a rational number such as 3, -2 or (1/2) with numerator and denominator at "
+            "most " +
+            std::to_string(ModelLimits::max_exponent) + " in " + quote(text);
         auto bounded = [&](const std::string& d) {
             if (d.empty() || d.size() > 6 || std::stol(d) > ModelLimits::max_exponent) fail(line, bad);
             return d;
@@ -623,7 +654,8 @@ private:
             if (i >= text.size() || text[i] != ')') fail(line, bad);
             ++i;
         }
-        if (!paren && i < text.size() && (text[i] == '.' || text[i] == '^' || identifier_char(text[i]))) fail(line, bad);
+        if (!paren && i < text.size() && (text[i] == '.' || text[i] == '^' || identifier_char(text[i])))
+            fail(line, bad);
         out += "^(" + std::string(minus ? "-" : "") + p + "/" + q + ")";
         return i;
     }
@@ -636,10 +668,12 @@ private:
                 const ex arg = expand(e.op(0));
                 const ex k = arg.coeff(m_.tau_, 1);
                 if (!is_a<numeric>(k) || !ex_to<numeric>(k).is_integer() || !arg.is_equal(expand(k * m_.tau_)))
-                    fail(line, "tau may appear only as sin(k*tau) or cos(k*tau) with an integer k (found " + quote(canonical_string(e)) + ")" + where);
+                    fail(line, "tau may appear only as sin(k*tau) or cos(k*tau) with an integer k (found " +
+                                   quote(canonical_string(e)) + ")" + where);
                 const numeric kk = abs(ex_to<numeric>(k));
                 if (kk > ModelLimits::max_harmonic)
-                    fail(line, "harmonic " + canonical_string(kk) + " of tau is beyond the limit " + std::to_string(ModelLimits::max_harmonic) + where);
+                    fail(line, "harmonic " + canonical_string(kk) + " of tau is beyond the limit " +
+                                   std::to_string(ModelLimits::max_harmonic) + where);
                 m_.max_harmonic_ = std::max(m_.max_harmonic_, static_cast<int>(kk.to_long()));
                 return;
             }
@@ -648,12 +682,13 @@ private:
         if (is_a<power>(e) && is_a<numeric>(e.op(1))) {
             const numeric x = ex_to<numeric>(e.op(1));
             if (!x.is_rational() || abs(x.numer()) > ModelLimits::max_exponent || x.denom() > ModelLimits::max_exponent)
-                fail(line, "exponent " + canonical_string(x) + " is beyond the limit " + std::to_string(ModelLimits::max_exponent) + where);
+                fail(line, "exponent " + canonical_string(x) + " is beyond the limit " +
+                               std::to_string(ModelLimits::max_exponent) + where);
         } else if (is_a<power>(e)) {
             fail(line, "the exponent of '^' must be a rational number" + where);
         }
-        if (is_a<function>(e) && !(is_ex_the_function(e, sin) || is_ex_the_function(e, cos) || is_ex_the_function(e, exp) ||
-                                   is_ex_the_function(e, log)))
+        if (is_a<function>(e) && !(is_ex_the_function(e, sin) || is_ex_the_function(e, cos) ||
+                                   is_ex_the_function(e, exp) || is_ex_the_function(e, log)))
             fail(line, "unsupported function " + quote(canonical_string(e)) + where);
         for (std::size_t i = 0; i < e.nops(); ++i) check_expression(e.op(i), line, where);
     }

@@ -54,21 +54,21 @@ struct Tuning {
 };
 
 struct Reversal {
-    std::string parameter;      // the parameter solved for (omega)
-    GiNaC::ex at;               // its leading-order value
-    std::string eliminated;     // parameter replaced by ...
-    GiNaC::ex elimination;      // ... this expression
+    std::string parameter;         // the parameter solved for (omega)
+    GiNaC::ex at;                  // its leading-order value
+    std::string eliminated;        // parameter replaced by ...
+    GiNaC::ex elimination;         // ... this expression
     std::string elimination_text;  // as written in the model file
 };
 
 // Bounds on what a model may ask for (docs/models.md, "Limits"): beyond them
 // a model is rejected at load instead of exhausting time or memory.
 struct ModelLimits {
-    static constexpr long max_exponent = 100;        // |p|, |q| of x^(p/q)
-    static constexpr long max_harmonic = 1000;       // k of sin(k*tau), cos(k*tau)
+    static constexpr long max_exponent = 100;              // |p|, |q| of x^(p/q)
+    static constexpr long max_harmonic = 1000;             // k of sin(k*tau), cos(k*tau)
     static constexpr std::size_t max_statement = 1 << 20;  // characters of one statement
-    static constexpr int max_nesting = 200;          // depth of parentheses
-    static constexpr int max_derivative = 8;         // primes on one function
+    static constexpr int max_nesting = 200;                // depth of parentheses
+    static constexpr int max_derivative = 8;               // primes on one function
 };
 
 class Model {

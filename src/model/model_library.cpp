@@ -32,7 +32,8 @@ std::shared_ptr<const Model> load_model(const std::string& path_or_name) {
             }
         }
     }
-    if (p.empty() || !fs::is_regular_file(p)) throw UsageError("model '" + path_or_name + "' not found (a path or a name under derivations/)");
+    if (p.empty() || !fs::is_regular_file(p))
+        throw UsageError("model '" + path_or_name + "' not found (a path or a name under derivations/)");
     return std::make_shared<const Model>(Model::from_file(p.string()));
 }
 

@@ -36,8 +36,8 @@ numeric parse_exact_number(const std::string& text, const std::string& what) {
     // this is a typo, not a parameter.
     constexpr std::size_t max_length = 1000;
     if (text.size() > max_length)
-        throw UsageError("value for " + what + " is too long (" + std::to_string(text.size()) + " characters, at most " +
-                         std::to_string(max_length) + ")");
+        throw UsageError("value for " + what + " is too long (" + std::to_string(text.size()) +
+                         " characters, at most " + std::to_string(max_length) + ")");
     const auto malformed = [&]() {
         return UsageError("malformed number for " + what + ": '" + shown(text) +
                           "' (expected a rational like 3/2 or a decimal like 0.25)");
@@ -52,7 +52,8 @@ numeric parse_exact_number(const std::string& text, const std::string& what) {
         const std::size_t den_end = digit_run(text, i + 1);
         if (den_end == i + 1 || den_end != text.size()) throw malformed();
         const numeric den(text.substr(i + 1).c_str());
-        if (den.is_zero()) throw UsageError("malformed number for " + what + ": '" + shown(text) + "' (zero denominator)");
+        if (den.is_zero())
+            throw UsageError("malformed number for " + what + ": '" + shown(text) + "' (zero denominator)");
         const numeric num(text.substr(int_begin, int_end - int_begin).c_str());
         return (negative ? -num : num) / den;
     }
@@ -75,7 +76,8 @@ numeric parse_exact_number(const std::string& text, const std::string& what) {
         i = e_end;
     }
     if (i != text.size()) throw malformed();
-    const std::string digits = text.substr(int_begin, int_end - int_begin) + text.substr(frac_begin, frac_end - frac_begin);
+    const std::string digits =
+        text.substr(int_begin, int_end - int_begin) + text.substr(frac_begin, frac_end - frac_begin);
     const numeric v = numeric(digits.c_str()) * pow(numeric(10), numeric(exponent));
     return negative ? -v : v;
 }
@@ -182,7 +184,8 @@ ParameterPoint ParameterPoint::from_values(const std::map<std::string, numeric>&
                 if (n > 0 && !a.has(*p) && is_a<numeric>(rest)) {
                     const ex value = pow(pt.exact_[*x] / rest, numeric(1, n));
                     pt.exact_[*p] = value;
-                    pt.entries_.push_back({r.parameter, value, "derived from " + r.eliminated + " = " + r.elimination_text});
+                    pt.entries_.push_back(
+                        {r.parameter, value, "derived from " + r.eliminated + " = " + r.elimination_text});
                 }
             }
         }

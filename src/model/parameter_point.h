@@ -27,8 +27,8 @@ namespace bristlebot {
 
 struct ParameterEntry {
     std::string name;
-    GiNaC::ex value;    // exact
-    std::string origin; // "given", "derived from ..."
+    GiNaC::ex value;     // exact
+    std::string origin;  // "given", "derived from ..."
 };
 
 class ParameterPoint {

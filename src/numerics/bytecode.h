@@ -27,7 +27,11 @@ enum class OpCode : std::uint8_t {
     Neg,       // -a
     PowInt,    // a^n, n = (int) value (any sign)
     Pow,       // a^value, value not an integer (a > 0 required)
-    Sin, Cos, Exp, Log, Sqrt
+    Sin,
+    Cos,
+    Exp,
+    Log,
+    Sqrt
 };
 
 struct Instruction {
@@ -75,19 +79,45 @@ public:
         for (std::size_t i = 0; i < code_.size(); ++i) {
             const Instruction& c = code_[i];
             switch (c.op) {
-            case OpCode::Constant: r[i] = Scalar(c.value); break;
-            case OpCode::Add: r[i] = regs[c.a] + regs[c.b]; break;
-            case OpCode::Sub: r[i] = regs[c.a] - regs[c.b]; break;
-            case OpCode::Mul: r[i] = regs[c.a] * regs[c.b]; break;
-            case OpCode::Div: r[i] = regs[c.a] / regs[c.b]; break;
-            case OpCode::Neg: r[i] = -regs[c.a]; break;
-            case OpCode::PowInt: r[i] = int_power(regs[c.a], int(c.value)); break;
-            case OpCode::Pow: r[i] = real_power(regs[c.a], c.value); break;
-            case OpCode::Sin: r[i] = sin(regs[c.a]); break;
-            case OpCode::Cos: r[i] = cos(regs[c.a]); break;
-            case OpCode::Exp: r[i] = exp(regs[c.a]); break;
-            case OpCode::Log: r[i] = log(regs[c.a]); break;
-            case OpCode::Sqrt: r[i] = sqrt(regs[c.a]); break;
+                case OpCode::Constant:
+                    r[i] = Scalar(c.value);
+                    break;
+                case OpCode::Add:
+                    r[i] = regs[c.a] + regs[c.b];
+                    break;
+                case OpCode::Sub:
+                    r[i] = regs[c.a] - regs[c.b];
+                    break;
+                case OpCode::Mul:
+                    r[i] = regs[c.a] * regs[c.b];
+                    break;
+                case OpCode::Div:
+                    r[i] = regs[c.a] / regs[c.b];
+                    break;
+                case OpCode::Neg:
+                    r[i] = -regs[c.a];
+                    break;
+                case OpCode::PowInt:
+                    r[i] = int_power(regs[c.a], int(c.value));
+                    break;
+                case OpCode::Pow:
+                    r[i] = real_power(regs[c.a], c.value);
+                    break;
+                case OpCode::Sin:
+                    r[i] = sin(regs[c.a]);
+                    break;
+                case OpCode::Cos:
+                    r[i] = cos(regs[c.a]);
+                    break;
+                case OpCode::Exp:
+                    r[i] = exp(regs[c.a]);
+                    break;
+                case OpCode::Log:
+                    r[i] = log(regs[c.a]);
+                    break;
+                case OpCode::Sqrt:
+                    r[i] = sqrt(regs[c.a]);
+                    break;
             }
         }
         for (std::size_t k = 0; k < results_.size(); ++k) out[k] = regs[results_[k]];
@@ -113,7 +143,9 @@ private:
     }
     static double real_power(double x, double p) { return std::pow(x, p); }
     template <std::size_t K>
-    static Dual<K> real_power(const Dual<K>& x, double p) { return pow(x, p); }
+    static Dual<K> real_power(const Dual<K>& x, double p) {
+        return pow(x, p);
+    }
 
     std::size_t inputs_;
     std::vector<Instruction> code_;

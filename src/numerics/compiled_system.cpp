@@ -61,17 +61,24 @@ CompiledOrbit solve(const CompiledRhs& rhs, const std::vector<double>& guess, co
 
 CompiledOrbit find_compiled_orbit(const CompiledRhs& rhs, const std::vector<double>& guess,
                                   const ShootingOptions& options) {
-    if (guess.size() != rhs.state_dim) throw NumericFailure("initial guess of the wrong dimension for the " + rhs.description);
+    if (guess.size() != rhs.state_dim)
+        throw NumericFailure("initial guess of the wrong dimension for the " + rhs.description);
     switch (rhs.state_dim) {
-    case 1: return solve<1>(rhs, guess, options);
-    case 2: return solve<2>(rhs, guess, options);
-    case 3: return solve<3>(rhs, guess, options);
-    case 4: return solve<4>(rhs, guess, options);
-    case 5: return solve<5>(rhs, guess, options);
-    case 6: return solve<6>(rhs, guess, options);
-    default:
-        throw NumericFailure("the " + rhs.description + " has " + std::to_string(rhs.state_dim) +
-                             " state variables; the integrator handles 1 to " + std::to_string(kMaxCompiledDim));
+        case 1:
+            return solve<1>(rhs, guess, options);
+        case 2:
+            return solve<2>(rhs, guess, options);
+        case 3:
+            return solve<3>(rhs, guess, options);
+        case 4:
+            return solve<4>(rhs, guess, options);
+        case 5:
+            return solve<5>(rhs, guess, options);
+        case 6:
+            return solve<6>(rhs, guess, options);
+        default:
+            throw NumericFailure("the " + rhs.description + " has " + std::to_string(rhs.state_dim) +
+                                 " state variables; the integrator handles 1 to " + std::to_string(kMaxCompiledDim));
     }
 }
 

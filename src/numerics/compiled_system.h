@@ -45,10 +45,10 @@ struct GivenInput {
 struct CompiledRhs {
     Bytecode program;
     std::size_t state_dim = 0;
-    double small = 0.0;               // input state_dim + 1
-    std::vector<double> parameters;   // inputs state_dim + 2 ...
+    double small = 0.0;              // input state_dim + 1
+    std::vector<double> parameters;  // inputs state_dim + 2 ...
     std::vector<GivenInput> given;
-    std::string description;          // for error messages
+    std::string description;  // for error messages
 
     std::size_t results() const { return program.results().size(); }
     // All results (derivatives, then algebraic unknowns) at (x, tau).
@@ -111,7 +111,7 @@ private:
 // (the fixed-size solver of periodic_orbit.h, dispatched on the dimension).
 struct CompiledOrbit {
     double period = 0.0;
-    std::vector<double> q;                     // state at tau = 0
+    std::vector<double> q;  // state at tau = 0
     double residual = 0.0;
     int newton_iterations = 0, transient_periods = 0;
     std::vector<double> t;                     // uniform sample times

@@ -13,61 +13,97 @@ namespace bristlebot {
 
 template <std::size_t K>
 struct Dual {
-  double v = 0.0;
-  std::array<double, K> d{};
+    double v = 0.0;
+    std::array<double, K> d{};
 
-  Dual() = default;
-  Dual(double value) : v(value) {}  // NOLINT: constants promote implicitly
+    Dual() = default;
+    Dual(double value) : v(value) {}  // NOLINT: constants promote implicitly
 
-  Dual& operator+=(const Dual& o) { v += o.v; for (std::size_t j = 0; j < K; ++j) d[j] += o.d[j]; return *this; }
-  Dual& operator-=(const Dual& o) { v -= o.v; for (std::size_t j = 0; j < K; ++j) d[j] -= o.d[j]; return *this; }
-  Dual& operator*=(const Dual& o) {
-    for (std::size_t j = 0; j < K; ++j) d[j] = d[j] * o.v + v * o.d[j];
-    v *= o.v;
-    return *this;
-  }
-  Dual& operator/=(const Dual& o) {
-    const double inv = 1.0 / o.v;
-    v *= inv;
-    for (std::size_t j = 0; j < K; ++j) d[j] = (d[j] - v * o.d[j]) * inv;
-    return *this;
-  }
+    Dual& operator+=(const Dual& o) {
+        v += o.v;
+        for (std::size_t j = 0; j < K; ++j) d[j] += o.d[j];
+        return *this;
+    }
+    Dual& operator-=(const Dual& o) {
+        v -= o.v;
+        for (std::size_t j = 0; j < K; ++j) d[j] -= o.d[j];
+        return *this;
+    }
+    Dual& operator*=(const Dual& o) {
+        for (std::size_t j = 0; j < K; ++j) d[j] = d[j] * o.v + v * o.d[j];
+        v *= o.v;
+        return *this;
+    }
+    Dual& operator/=(const Dual& o) {
+        const double inv = 1.0 / o.v;
+        v *= inv;
+        for (std::size_t j = 0; j < K; ++j) d[j] = (d[j] - v * o.d[j]) * inv;
+        return *this;
+    }
 
-  friend Dual operator+(Dual a, const Dual& b) { return a += b; }
-  friend Dual operator-(Dual a, const Dual& b) { return a -= b; }
-  friend Dual operator*(Dual a, const Dual& b) { return a *= b; }
-  friend Dual operator/(Dual a, const Dual& b) { return a /= b; }
-  friend Dual operator-(Dual a) { a.v = -a.v; for (auto& x : a.d) x = -x; return a; }
-  friend Dual operator+(const Dual& a) { return a; }
+    friend Dual operator+(Dual a, const Dual& b) { return a += b; }
+    friend Dual operator-(Dual a, const Dual& b) { return a -= b; }
+    friend Dual operator*(Dual a, const Dual& b) { return a *= b; }
+    friend Dual operator/(Dual a, const Dual& b) { return a /= b; }
+    friend Dual operator-(Dual a) {
+        a.v = -a.v;
+        for (auto& x : a.d) x = -x;
+        return a;
+    }
+    friend Dual operator+(const Dual& a) { return a; }
 
-  // Scalar-by-dual products are the common case in the RHS; avoid promoting
-  // the double to a full Dual (K extra multiplications by zero).
-  friend Dual operator*(double s, Dual a) { a.v *= s; for (auto& x : a.d) x *= s; return a; }
-  friend Dual operator*(Dual a, double s) { return s * a; }
-  friend Dual operator/(Dual a, double s) { return (1.0 / s) * a; }
-  friend Dual operator+(Dual a, double s) { a.v += s; return a; }
-  friend Dual operator+(double s, Dual a) { a.v += s; return a; }
-  friend Dual operator-(Dual a, double s) { a.v -= s; return a; }
-  friend Dual operator-(double s, const Dual& a) { return s + (-a); }
+    // Scalar-by-dual products are the common case in the RHS; avoid promoting
+    // the double to a full Dual (K extra multiplications by zero).
+    friend Dual operator*(double s, Dual a) {
+        a.v *= s;
+        for (auto& x : a.d) x *= s;
+        return a;
+    }
+    friend Dual operator*(Dual a, double s) { return s * a; }
+    friend Dual operator/(Dual a, double s) { return (1.0 / s) * a; }
+    friend Dual operator+(Dual a, double s) {
+        a.v += s;
+        return a;
+    }
+    friend Dual operator+(double s, Dual a) {
+        a.v += s;
+        return a;
+    }
+    friend Dual operator-(Dual a, double s) {
+        a.v -= s;
+        return a;
+    }
+    friend Dual operator-(double s, const Dual& a) { return s + (-a); }
 
-  // Chain rule for a unary function with value fv and derivative dfv at v.
-  static Dual chain(const Dual& a, double fv, double dfv) {
-    Dual r(fv);
-    for (std::size_t j = 0; j < K; ++j) r.d[j] = dfv * a.d[j];
-    return r;
-  }
-  friend Dual sin(const Dual& a) { return chain(a, std::sin(a.v), std::cos(a.v)); }
-  friend Dual cos(const Dual& a) { return chain(a, std::cos(a.v), -std::sin(a.v)); }
-  friend Dual sqrt(const Dual& a) { const double s = std::sqrt(a.v); return chain(a, s, 0.5 / s); }
-  friend Dual exp(const Dual& a) { const double e = std::exp(a.v); return chain(a, e, e); }
-  friend Dual log(const Dual& a) { return chain(a, std::log(a.v), 1.0 / a.v); }
-  // a^p for a real exponent p (a > 0).
-  friend Dual pow(const Dual& a, double p) { const double r = std::pow(a.v, p); return chain(a, r, p * r / a.v); }
+    // Chain rule for a unary function with value fv and derivative dfv at v.
+    static Dual chain(const Dual& a, double fv, double dfv) {
+        Dual r(fv);
+        for (std::size_t j = 0; j < K; ++j) r.d[j] = dfv * a.d[j];
+        return r;
+    }
+    friend Dual sin(const Dual& a) { return chain(a, std::sin(a.v), std::cos(a.v)); }
+    friend Dual cos(const Dual& a) { return chain(a, std::cos(a.v), -std::sin(a.v)); }
+    friend Dual sqrt(const Dual& a) {
+        const double s = std::sqrt(a.v);
+        return chain(a, s, 0.5 / s);
+    }
+    friend Dual exp(const Dual& a) {
+        const double e = std::exp(a.v);
+        return chain(a, e, e);
+    }
+    friend Dual log(const Dual& a) { return chain(a, std::log(a.v), 1.0 / a.v); }
+    // a^p for a real exponent p (a > 0).
+    friend Dual pow(const Dual& a, double p) {
+        const double r = std::pow(a.v, p);
+        return chain(a, r, p * r / a.v);
+    }
 };
 
 // Value part, so that code generic in the scalar can test signs / finiteness.
 inline double value_of(double x) { return x; }
 template <std::size_t K>
-double value_of(const Dual<K>& x) { return x.v; }
+double value_of(const Dual<K>& x) {
+    return x.v;
+}
 
 }  // namespace bristlebot

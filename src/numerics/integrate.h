@@ -25,60 +25,59 @@
 namespace bristlebot {
 
 struct IntegrationOptions {
-  double abs_tol = 1e-13;
-  double rel_tol = 1e-13;
-  double initial_step_fraction = 1e-2;  // first trial step, as a fraction of the period
-  double min_step_fraction = 1e-12;     // smaller steps = underflow, as a fraction of the period
-  std::size_t max_steps = 5'000'000;    // total step attempts in one budget
-  double max_wall_seconds = 10.0;       // per budget
+    double abs_tol = 1e-13;
+    double rel_tol = 1e-13;
+    double initial_step_fraction = 1e-2;  // first trial step, as a fraction of the period
+    double min_step_fraction = 1e-12;     // smaller steps = underflow, as a fraction of the period
+    std::size_t max_steps = 5'000'000;    // total step attempts in one budget
+    double max_wall_seconds = 10.0;       // per budget
 };
 
 // Work budget shared by all integrations of one solve (one periodic orbit).
 class IntegrationBudget {
- public:
-  explicit IntegrationBudget(const IntegrationOptions& o)
-      : opt_(o), start_(std::chrono::steady_clock::now()) {}
+public:
+    explicit IntegrationBudget(const IntegrationOptions& o) : opt_(o), start_(std::chrono::steady_clock::now()) {}
 
-  const IntegrationOptions& options() const { return opt_; }
-  std::size_t attempts() const { return attempts_; }
-  std::size_t accepted() const { return accepted_; }
-  double elapsed_seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
-  // Returns an empty string while within budget, else the reason.
-  std::string charge(bool accepted) {
-    ++attempts_;
-    if (accepted) ++accepted_;
-    if (attempts_ > opt_.max_steps) return "step budget exceeded (" + std::to_string(opt_.max_steps) + " steps)";
-    if ((attempts_ & 255u) == 0 && elapsed_seconds() > opt_.max_wall_seconds) {
-      std::ostringstream os;
-      os << "wall-time budget exceeded (" << opt_.max_wall_seconds << " s)";
-      return os.str();
+    const IntegrationOptions& options() const { return opt_; }
+    std::size_t attempts() const { return attempts_; }
+    std::size_t accepted() const { return accepted_; }
+    double elapsed_seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
-    return {};
-  }
 
- private:
-  IntegrationOptions opt_;
-  std::chrono::steady_clock::time_point start_;
-  std::size_t attempts_ = 0, accepted_ = 0;
+    // Returns an empty string while within budget, else the reason.
+    std::string charge(bool accepted) {
+        ++attempts_;
+        if (accepted) ++accepted_;
+        if (attempts_ > opt_.max_steps) return "step budget exceeded (" + std::to_string(opt_.max_steps) + " steps)";
+        if ((attempts_ & 255u) == 0 && elapsed_seconds() > opt_.max_wall_seconds) {
+            std::ostringstream os;
+            os << "wall-time budget exceeded (" << opt_.max_wall_seconds << " s)";
+            return os.str();
+        }
+        return {};
+    }
+
+private:
+    IntegrationOptions opt_;
+    std::chrono::steady_clock::time_point start_;
+    std::size_t attempts_ = 0, accepted_ = 0;
 };
 
 namespace detail {
 template <class System>
 [[noreturn]] void integration_failure(const System& sys, const std::string& cause, double t, double dt) {
-  std::ostringstream os;
-  os.precision(10);
-  os << cause << " at t=" << t << " (dt=" << dt << ") in the " << sys.describe();
-  throw NumericFailure(os.str());
+    std::ostringstream os;
+    os.precision(10);
+    os << cause << " at t=" << t << " (dt=" << dt << ") in the " << sys.describe();
+    throw NumericFailure(os.str());
 }
 
 template <class State>
 bool all_finite(const State& x) {
-  for (double v : x)
-    if (!std::isfinite(v)) return false;
-  return true;
+    for (double v : x)
+        if (!std::isfinite(v)) return false;
+    return true;
 }
 }  // namespace detail
 
@@ -87,69 +86,69 @@ bool all_finite(const State& x) {
 template <class System>
 void integrate_checked(const System& sys, typename System::State& x, double t0, double t1, double& dt,
                        IntegrationBudget& budget) {
-  namespace odeint = boost::numeric::odeint;
-  using State = typename System::State;
-  const IntegrationOptions& o = budget.options();
-  const double min_dt = o.min_step_fraction * sys.period();
-  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
-  // GCC 12 flags the copy of the stepper's (not yet resized, unused) scratch
-  // std::arrays inside odeint's constructor; harmless, so silence it locally.
+    namespace odeint = boost::numeric::odeint;
+    using State = typename System::State;
+    const IntegrationOptions& o = budget.options();
+    const double min_dt = o.min_step_fraction * sys.period();
+    using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>;
+    // GCC 12 flags the copy of the stepper's (not yet resized, unused) scratch
+    // std::arrays inside odeint's constructor; harmless, so silence it locally.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-  Controlled stepper{typename Controlled::error_checker_type(o.abs_tol, o.rel_tol)};
+    Controlled stepper{typename Controlled::error_checker_type(o.abs_tol, o.rel_tol)};
 #pragma GCC diagnostic pop
 
-  if (!(dt > 0.0)) dt = o.initial_step_fraction * sys.period();
-  double t = t0;
-  State trial;
-  bool last_rejection_nonfinite = false;
-  while (t < t1) {
-    // Clip to land on t1 exactly; remember the unclipped suggestion.
-    const bool clipped = t + dt >= t1;
-    double h = clipped ? t1 - t : dt;
-    double tt = t;
-    const odeint::controlled_step_result r = stepper.try_step(std::cref(sys), x, tt, trial, h);
-    bool ok = r == odeint::success;
-    if (ok && !detail::all_finite(trial)) {
-      // NaN error estimates compare false and slip through the controller:
-      // treat as a rejection and retry with a much smaller step.
-      ok = false;
-      last_rejection_nonfinite = true;
-      h = 0.25 * (tt - t);
+    if (!(dt > 0.0)) dt = o.initial_step_fraction * sys.period();
+    double t = t0;
+    State trial;
+    bool last_rejection_nonfinite = false;
+    while (t < t1) {
+        // Clip to land on t1 exactly; remember the unclipped suggestion.
+        const bool clipped = t + dt >= t1;
+        double h = clipped ? t1 - t : dt;
+        double tt = t;
+        const odeint::controlled_step_result r = stepper.try_step(std::cref(sys), x, tt, trial, h);
+        bool ok = r == odeint::success;
+        if (ok && !detail::all_finite(trial)) {
+            // NaN error estimates compare false and slip through the controller:
+            // treat as a rejection and retry with a much smaller step.
+            ok = false;
+            last_rejection_nonfinite = true;
+            h = 0.25 * (tt - t);
+        }
+        const std::string over = budget.charge(ok);
+        if (!over.empty()) detail::integration_failure(sys, over, t, h);
+        if (ok) {
+            last_rejection_nonfinite = false;
+            x = trial;
+            t = clipped ? t1 : tt;
+            const double nf = sys.normal_force(x, t);
+            if (!(nf > 0.0)) {
+                std::ostringstream os;
+                os.precision(10);
+                os << "normal force n=" << nf << " <= 0 (feet leave the ground)";
+                detail::integration_failure(sys, os.str(), t, h);
+            }
+            // A clipped final step says nothing about the natural step size.
+            if (!clipped || h > dt) dt = h;
+        } else {
+            dt = h;
+            if (dt < min_dt)
+                detail::integration_failure(
+                    sys, last_rejection_nonfinite ? "non-finite state (NaN/Inf)" : "step-size underflow", t, dt);
+        }
     }
-    const std::string over = budget.charge(ok);
-    if (!over.empty()) detail::integration_failure(sys, over, t, h);
-    if (ok) {
-      last_rejection_nonfinite = false;
-      x = trial;
-      t = clipped ? t1 : tt;
-      const double nf = sys.normal_force(x, t);
-      if (!(nf > 0.0)) {
-        std::ostringstream os;
-        os.precision(10);
-        os << "normal force n=" << nf << " <= 0 (feet leave the ground)";
-        detail::integration_failure(sys, os.str(), t, h);
-      }
-      // A clipped final step says nothing about the natural step size.
-      if (!clipped || h > dt) dt = h;
-    } else {
-      dt = h;
-      if (dt < min_dt)
-        detail::integration_failure(
-            sys, last_rejection_nonfinite ? "non-finite state (NaN/Inf)" : "step-size underflow", t, dt);
-    }
-  }
 }
 
 // s(x, t1) for the flow starting at t0 (convenience for tests and transients).
 template <class System>
 typename System::State flow(const System& sys, typename System::State x, double t0, double t1,
                             const IntegrationOptions& o = {}) {
-  IntegrationBudget budget(o);
-  double dt = 0.0;
-  integrate_checked(sys, x, t0, t1, dt, budget);
-  return x;
+    IntegrationBudget budget(o);
+    double dt = 0.0;
+    integrate_checked(sys, x, t0, t1, dt, budget);
+    return x;
 }
 
 }  // namespace bristlebot

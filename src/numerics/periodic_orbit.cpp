@@ -6,15 +6,15 @@
 namespace bristlebot {
 
 double periodic_mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
 // Compiled model systems (compiled_system.h), dimensions 1 .. kMaxCompiledDim.
-#define BRISTLEBOT_COMPILED_ORBIT(N) \
-  template PeriodicOrbit<N> find_periodic_orbit(const CompiledSystem<N>&, const CompiledSystem<N>::State&, \
-                                                const ShootingOptions&);
+#define BRISTLEBOT_COMPILED_ORBIT(N)                                                                         \
+    template PeriodicOrbit<N> find_periodic_orbit(const CompiledSystem<N>&, const CompiledSystem<N>::State&, \
+                                                  const ShootingOptions&);
 BRISTLEBOT_COMPILED_ORBIT(1)
 BRISTLEBOT_COMPILED_ORBIT(2)
 BRISTLEBOT_COMPILED_ORBIT(3)

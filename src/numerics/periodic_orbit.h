@@ -26,29 +26,29 @@ namespace bristlebot {
 inline constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 struct ShootingOptions {
-  IntegrationOptions integration;
-  double residual_tol = 1e-12;       // target on max_i |s(q,T)_i - q_i|
-  int max_newton_iterations = 20;
-  int max_transient_periods = 2000;  // fallback budget
-  double transient_handover = 1e-6;  // residual at which the fallback returns to Newton
-  std::size_t samples = 256;         // uniform grid tau_k = k T / samples, k < samples
+    IntegrationOptions integration;
+    double residual_tol = 1e-12;  // target on max_i |s(q,T)_i - q_i|
+    int max_newton_iterations = 20;
+    int max_transient_periods = 2000;  // fallback budget
+    double transient_handover = 1e-6;  // residual at which the fallback returns to Newton
+    std::size_t samples = 256;         // uniform grid tau_k = k T / samples, k < samples
 };
 
 template <std::size_t N>
 struct PeriodicOrbit {
-  double period = 0.0;
-  std::array<double, N> q{};        // state at t = 0 of the periodic orbit
-  double residual = 0.0;            // max-norm |s(q,T) - q| of the sampled pass
-  int newton_iterations = 0;        // total Newton steps taken
-  int transient_periods = 0;        // periods integrated by the fallback (0: Newton alone)
-  Eigen::Matrix<double, int(N), int(N)> monodromy;
-  Eigen::Matrix<std::complex<double>, int(N), 1> floquet_multipliers;
-  std::vector<double> t;                    // sample times
-  std::vector<std::array<double, N>> samples;
-  std::array<double, N> mean{};             // period mean of each component
-  std::size_t accepted_steps = 0;           // all integrations of the solve
+    double period = 0.0;
+    std::array<double, N> q{};  // state at t = 0 of the periodic orbit
+    double residual = 0.0;      // max-norm |s(q,T) - q| of the sampled pass
+    int newton_iterations = 0;  // total Newton steps taken
+    int transient_periods = 0;  // periods integrated by the fallback (0: Newton alone)
+    Eigen::Matrix<double, int(N), int(N)> monodromy;
+    Eigen::Matrix<std::complex<double>, int(N), 1> floquet_multipliers;
+    std::vector<double> t;  // sample times
+    std::vector<std::array<double, N>> samples;
+    std::array<double, N> mean{};    // period mean of each component
+    std::size_t accepted_steps = 0;  // all integrations of the solve
 
-  double spectral_radius() const { return floquet_multipliers.cwiseAbs().maxCoeff(); }
+    double spectral_radius() const { return floquet_multipliers.cwiseAbs().maxCoeff(); }
 };
 
 // Throws NumericFailure if no orbit with residual <= residual_tol is found

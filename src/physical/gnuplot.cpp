@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 std::string terminal_for(const std::string& path) {
     const std::string ext = fs::path(path).extension().string();
-    if (ext == ".svg") return "set terminal svg size 900,600 dynamic enhanced font 'Helvetica,14' background rgb 'white'";
+    if (ext == ".svg")
+        return "set terminal svg size 900,600 dynamic enhanced font 'Helvetica,14' background rgb 'white'";
     if (ext == ".png") return "set terminal pngcairo size 1200,800 enhanced font 'Helvetica,14' background rgb 'white'";
     throw UsageError("--plot file must end in .svg or .png (got '" + path + "')");
 }

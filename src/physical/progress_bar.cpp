@@ -14,8 +14,8 @@ void ProgressBar::update(std::size_t done) {
     last_ = done;
     constexpr int width = 40;
     const int filled = static_cast<int>(width * done / total_);
-    std::fprintf(stderr, "\r[%-*.*s] %3zu%% %5.1f s", width, filled, "========================================",
-                 100 * done / total_, elapsed);
+    std::fprintf(stderr, "\r[%-*.*s] %3zu%% %5.1f s", width, filled,
+                 "========================================", 100 * done / total_, elapsed);
     std::fflush(stderr);
     drawn_ = true;
 }

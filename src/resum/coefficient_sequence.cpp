@@ -10,7 +10,8 @@ namespace bristlebot::resum {
 long double to_long_double(const GiNaC::ex& e) {
     GiNaC::ex v = e;
     if (!GiNaC::is_a<GiNaC::numeric>(v)) v = GiNaC::evalf(v);
-    if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::runtime_error("coefficient is not a number (give every parameter a value)");
+    if (!GiNaC::is_a<GiNaC::numeric>(v))
+        throw std::runtime_error("coefficient is not a number (give every parameter a value)");
     const GiNaC::numeric n = GiNaC::ex_to<GiNaC::numeric>(v).real();
     if (n.is_rational()) {  // exact: the quotient of two long doubles is accurate enough
         std::ostringstream num, den;
@@ -31,7 +32,8 @@ long double CoefficientSequence::partial_sum(long double eta, std::size_t n_max)
 }
 
 CoefficientSequence mean_sequence(const Derivation& d) {
-    if (!d.model->velocity()) throw UsageError("model '" + d.model->name() + "' has no velocity statement (no mean series)");
+    if (!d.model->velocity())
+        throw UsageError("model '" + d.model->name() + "' has no velocity statement (no mean series)");
     std::vector<long double> a;
     for (const auto& e : d.mean_velocity) a.push_back(to_long_double(e));
     long double odd = 0, even = 0;

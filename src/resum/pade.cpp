@@ -27,8 +27,8 @@ std::vector<Complex> Pade::zeros() const { return polynomial_roots(p); }
 
 Pade pade(const std::vector<long double>& b, int L, int M) {
     if (L < 0 || M < 0 || static_cast<int>(b.size()) < L + M + 1)
-        throw PadeError("Pade [" + std::to_string(L) + "/" + std::to_string(M) + "] needs " + std::to_string(L + M + 1) +
-                        " coefficients, the series has " + std::to_string(b.size()));
+        throw PadeError("Pade [" + std::to_string(L) + "/" + std::to_string(M) + "] needs " +
+                        std::to_string(L + M + 1) + " coefficients, the series has " + std::to_string(b.size()));
     auto coef = [&](int n) { return n < 0 ? 0.0L : b[static_cast<std::size_t>(n)]; };
     Pade r;
     r.q.assign(static_cast<std::size_t>(M) + 1, 0.0L);
@@ -51,14 +51,15 @@ Pade pade(const std::vector<long double>& b, int L, int M) {
         const auto& R = qr.matrixR();
         const long double rmax = std::fabs(R(0, 0)), rmin = std::fabs(R(M - 1, M - 1));
         if (!(rmax > 0) || !(rmin > 1e-17L * rmax))
-            throw PadeError("Pade [" + std::to_string(L) + "/" + std::to_string(M) + "] is singular (Toeplitz system of rank < " +
-                            std::to_string(M) + ")");
+            throw PadeError("Pade [" + std::to_string(L) + "/" + std::to_string(M) +
+                            "] is singular (Toeplitz system of rank < " + std::to_string(M) + ")");
         const Vector q = col.asDiagonal() * qr.solve(rhs);
         for (int m = 1; m <= M; ++m) r.q[static_cast<std::size_t>(m)] = q(m - 1);
     }
     r.p.assign(static_cast<std::size_t>(L) + 1, 0.0L);
     for (int n = 0; n <= L; ++n)
-        for (int m = 0; m <= std::min(n, M); ++m) r.p[static_cast<std::size_t>(n)] += r.q[static_cast<std::size_t>(m)] * coef(n - m);
+        for (int m = 0; m <= std::min(n, M); ++m)
+            r.p[static_cast<std::size_t>(n)] += r.q[static_cast<std::size_t>(m)] * coef(n - m);
     return r;
 }
 

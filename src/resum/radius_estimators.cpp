@@ -20,7 +20,8 @@ namespace {
 using Estimator = std::function<std::optional<long double>(const std::vector<long double>& b, int n)>;
 
 // Least squares fit of y against the columns of X; the coefficients.
-std::vector<long double> least_squares(const std::vector<std::vector<long double>>& X, const std::vector<long double>& y) {
+std::vector<long double> least_squares(const std::vector<std::vector<long double>>& X,
+                                       const std::vector<long double>& y) {
     const int rows = static_cast<int>(y.size()), cols = static_cast<int>(X.size());
     Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> A(rows, cols);
     Eigen::Matrix<long double, Eigen::Dynamic, 1> v(rows);
@@ -106,7 +107,8 @@ std::optional<long double> pade_estimate(const std::vector<long double>& b, int 
         }
     }
     if (poles.empty()) return std::nullopt;
-    for (auto [L, MM] : {std::pair{n - 1 - M, M}, std::pair{n - M + 1, M - 1}, std::pair{n - 2 - M, M}, std::pair{n - M - 1, M - 1}}) {
+    for (auto [L, MM] :
+         {std::pair{n - 1 - M, M}, std::pair{n - M + 1, M - 1}, std::pair{n - 2 - M, M}, std::pair{n - M - 1, M - 1}}) {
         if (L < 0 || MM < 1) continue;
         try {
             poles.push_back(pade(head, L, MM).poles());
@@ -135,7 +137,8 @@ std::optional<long double> pade_estimate(const std::vector<long double>& b, int 
 }
 
 // Runs an estimator at n = N/2, 5N/8, 3N/4, 7N/8, N; settles on the last.
-RadiusEstimate settle(const std::string& method, int stride, int N, const std::function<std::optional<long double>(int)>& at) {
+RadiusEstimate settle(const std::string& method, int stride, int N,
+                      const std::function<std::optional<long double>(int)>& at) {
     RadiusEstimate r;
     r.method = method;
     std::vector<double> values;
@@ -174,8 +177,10 @@ RadiusEstimate domb_sykes(const CoefficientSequence& s) {
         any_pair = any_pair || pair;
         return x;
     });
-    if (pair) r.note = "ratios change sign: complex pair, Mercer-Roberts variant";
-    else if (any_pair) r.note = "ratios changed sign at lower orders";
+    if (pair)
+        r.note = "ratios change sign: complex pair, Mercer-Roberts variant";
+    else if (any_pair)
+        r.note = "ratios changed sign at lower orders";
     return r;
 }
 
@@ -188,7 +193,8 @@ RadiusEstimate pade_pole(const std::vector<CoefficientSequence>& samples) {
         // node of every harmonic) has only rounding noise beyond b_0, whose
         // approximants have meaningless poles.
         long double head = 0, tail = 0;
-        for (std::size_t n = 0; n < s.b.size(); ++n) (n == 0 ? head : tail) = std::max(n == 0 ? head : tail, std::fabs(s.b[n]));
+        for (std::size_t n = 0; n < s.b.size(); ++n)
+            (n == 0 ? head : tail) = std::max(n == 0 ? head : tail, std::fabs(s.b[n]));
         if (!(tail > 1e-30L * head)) continue;
         RadiusEstimate r = settle("Pade pole", s.stride, last_index(s), [&](int n) { return pade_estimate(s.b, n); });
         if (r.ok && (!best.ok || r.radius < best.radius)) {

@@ -32,10 +32,10 @@ namespace bristlebot::resum {
 struct RadiusEstimate {
     std::string method;
     bool ok = false;
-    double radius = 0;                       // in eta
-    double error = 0;                        // settling of the estimate as the order grows
+    double radius = 0;                            // in eta
+    double error = 0;                             // settling of the estimate as the order grows
     std::vector<std::pair<int, double>> history;  // (order in eta, radius estimate)
-    std::string note;                        // why not ok, or which variant ran
+    std::string note;                             // why not ok, or which variant ran
 };
 
 // Minimum number of coefficients b_0..b_N every estimator needs.

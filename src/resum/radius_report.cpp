@@ -13,7 +13,8 @@ namespace {
 
 constexpr long double kPi = 3.14159265358979323846264338327950288L;
 
-SeriesRadius analyse(const std::string& name, const CoefficientSequence& majorant, const std::vector<CoefficientSequence>& samples) {
+SeriesRadius analyse(const std::string& name, const CoefficientSequence& majorant,
+                     const std::vector<CoefficientSequence>& samples) {
     SeriesRadius s;
     s.name = name;
     s.sequence = majorant.name;
@@ -85,13 +86,15 @@ RadiusReport analyse_radius(const Derivation& d) {
     if (m.velocity()) {
         const CoefficientSequence mean = mean_sequence(d);
         if (static_cast<int>(mean.b.size()) < kMinCoefficients)
-            throw UsageError("--order " + std::to_string(d.order) + " is too small for the radius estimators (the mean series needs " +
-                             std::to_string(kMinCoefficients) + " coefficients: order >= " +
-                             std::to_string((kMinCoefficients - 1) * mean.stride) + ")");
+            throw UsageError("--order " + std::to_string(d.order) +
+                             " is too small for the radius estimators (the mean series needs " +
+                             std::to_string(kMinCoefficients) +
+                             " coefficients: order >= " + std::to_string((kMinCoefficients - 1) * mean.stride) + ")");
         require_some_pade(mean);
         r.series.push_back(analyse(mean.name, mean, {mean}));
     } else if (d.order + 1 < kMinCoefficients) {
-        throw UsageError("--order must be at least " + std::to_string(kMinCoefficients - 1) + " for the radius estimators");
+        throw UsageError("--order must be at least " + std::to_string(kMinCoefficients - 1) +
+                         " for the radius estimators");
     }
     for (const auto& f : m.functions()) {
         if (!f.unknown) continue;
@@ -103,8 +106,10 @@ RadiusReport analyse_radius(const Derivation& d) {
         if (f.unknown || !d.series.count(f.name) || d.series.at(f.name).size() < 2) continue;
         // Leading order n_0 + eta n_1(tau), n_0 constant: positive for eta < n_0 / max|n_1|.
         long double n0 = 0, amp = 0;
-        for (const Harmonic& h : d.series.at(f.name)[0]) if (h.k == 0) n0 = to_long_double(h.cos);
-        for (const Harmonic& h : d.series.at(f.name)[1]) amp += std::hypot(to_long_double(h.cos), to_long_double(h.sin));
+        for (const Harmonic& h : d.series.at(f.name)[0])
+            if (h.k == 0) n0 = to_long_double(h.cos);
+        for (const Harmonic& h : d.series.at(f.name)[1])
+            amp += std::hypot(to_long_double(h.cos), to_long_double(h.sin));
         if (amp > 0 && n0 > 0) r.bounds.push_back({f.name, static_cast<double>(n0 / amp)});
     }
     return r;
@@ -112,19 +117,23 @@ RadiusReport analyse_radius(const Derivation& d) {
 
 std::string format_table(const RadiusReport& r) {
     std::ostringstream out;
-    out << "model      " << r.model << "\norder      " << r.order << " in eta (coefficient ring: " << r.ring << ")\nparameters ";
-    for (std::size_t i = 0; i < r.parameters.size(); ++i) out << (i ? ", " : "") << r.parameters[i].first << " = " << r.parameters[i].second;
+    out << "model      " << r.model << "\norder      " << r.order << " in eta (coefficient ring: " << r.ring
+        << ")\nparameters ";
+    for (std::size_t i = 0; i < r.parameters.size(); ++i)
+        out << (i ? ", " : "") << r.parameters[i].first << " = " << r.parameters[i].second;
     out << "\nradius of convergence in eta (estimate +- settling over the last orders):\n";
     char line[256];
-    std::snprintf(line, sizeof line, "  %-10s %-24s %-24s %-24s %s\n", "series", "root test", "Domb-Sykes", "Pade pole", "best");
+    std::snprintf(line, sizeof line, "  %-10s %-24s %-24s %-24s %s\n", "series", "root test", "Domb-Sykes", "Pade pole",
+                  "best");
     out << line;
     for (const SeriesRadius& s : r.series) {
-        std::snprintf(line, sizeof line, "  %-10s %-24s %-24s %-24s %s\n", s.name.c_str(), cell(s.root).c_str(), cell(s.ratio).c_str(),
-                      cell(s.pade).c_str(), s.best().ok ? fmt(s.best().radius).c_str() : "-");
+        std::snprintf(line, sizeof line, "  %-10s %-24s %-24s %-24s %s\n", s.name.c_str(), cell(s.root).c_str(),
+                      cell(s.ratio).c_str(), cell(s.pade).c_str(), s.best().ok ? fmt(s.best().radius).c_str() : "-");
         out << line;
     }
     for (const SeriesRadius& s : r.series) {
-        out << "  " << s.name << ": root test and Domb-Sykes on " << s.sequence << (s.stride == 2 ? " (series in eta^2)" : "");
+        out << "  " << s.name << ": root test and Domb-Sykes on " << s.sequence
+            << (s.stride == 2 ? " (series in eta^2)" : "");
         if (!s.ratio.note.empty()) out << "; Domb-Sykes: " << s.ratio.note;
         if (!s.pade.note.empty()) out << "; Pade: " << s.pade.note;
         out << "\n";
@@ -132,7 +141,8 @@ std::string format_table(const RadiusReport& r) {
     for (const PhysicalBound& b : r.bounds) {
         out << "physical   " << b.function << " > 0 at leading order for eta < " << fmt(b.eta, "%.6g");
         for (const SeriesRadius& s : r.series)
-            if (s.best().ok) out << "; " << s.name << (s.best().radius < b.eta ? " converges only inside" : " converges beyond");
+            if (s.best().ok)
+                out << "; " << s.name << (s.best().radius < b.eta ? " converges only inside" : " converges beyond");
         out << "\n";
     }
     return out.str();

@@ -17,8 +17,8 @@
 namespace bristlebot::resum {
 
 struct SeriesRadius {
-    std::string name;       // "mean(w)", "theta", "w"
-    std::string sequence;   // what the root test and Domb-Sykes saw
+    std::string name;      // "mean(w)", "theta", "w"
+    std::string sequence;  // what the root test and Domb-Sykes saw
     int stride = 1;
     RadiusEstimate root, ratio, pade;
     const RadiusEstimate& best() const;  // the ok estimate with the smallest settling error

@@ -20,8 +20,7 @@ using namespace GiNaC;
 std::size_t VariableSet::index_of(const ex& s) {
     for (std::size_t i = 0; i < vars_.size(); ++i)
         if (vars_[i].is_equal(s)) return i;
-    if (vars_.size() == max_variables)
-        throw ModelError("more than 8 free symbols in one derivation are not supported");
+    if (vars_.size() == max_variables) throw ModelError("more than 8 free symbols in one derivation are not supported");
     vars_.push_back(s);
     return vars_.size() - 1;
 }
@@ -47,8 +46,7 @@ void to_fmpz(fmpz_t out, const cln::cl_I& x) {
     const cln::cl_I a = cln::abs(x);
     const std::size_t words = (cln::integer_length(a) + 63) / 64;
     std::vector<ulong> limbs(words);
-    for (std::size_t i = 0; i < words; ++i)
-        limbs[i] = cln::cl_I_to_UQ(cln::ldb(a, cln::cl_byte(64, 64 * i)));
+    for (std::size_t i = 0; i < words; ++i) limbs[i] = cln::cl_I_to_UQ(cln::ldb(a, cln::cl_byte(64, 64 * i)));
     fmpz_set_ui_array(out, limbs.data(), static_cast<slong>(words));
     if (cln::minusp(x)) fmpz_neg(out, out);
 }
@@ -129,8 +127,10 @@ Polynomial Polynomial::from_ex(const ex& e, VariableSet& vars, Polynomial* imag)
     fmpq_mpoly_sort_terms(im.get(), ctx());
     fmpq_mpoly_combine_like_terms(re.get(), ctx());
     fmpq_mpoly_combine_like_terms(im.get(), ctx());
-    if (imag) *imag = std::move(im);
-    else if (!im.is_zero()) throw InternalError("a real polynomial has an imaginary part");
+    if (imag)
+        *imag = std::move(im);
+    else if (!im.is_zero())
+        throw InternalError("a real polynomial has an imaginary part");
     return re;
 }
 

@@ -129,10 +129,14 @@ RationalFunction RationalFunction::times_ik_power(long k, int m) const {
     im.scale(km);
     fmpz_clear(km);
     switch (m % 4) {
-        case 0: return RationalFunction(std::move(re), std::move(im), den_, basis_);
-        case 1: return RationalFunction(std::move(im.negate()), std::move(re), den_, basis_);
-        case 2: return RationalFunction(std::move(re.negate()), std::move(im.negate()), den_, basis_);
-        default: return RationalFunction(std::move(im), std::move(re.negate()), den_, basis_);
+        case 0:
+            return RationalFunction(std::move(re), std::move(im), den_, basis_);
+        case 1:
+            return RationalFunction(std::move(im.negate()), std::move(re), den_, basis_);
+        case 2:
+            return RationalFunction(std::move(re.negate()), std::move(im.negate()), den_, basis_);
+        default:
+            return RationalFunction(std::move(im), std::move(re.negate()), den_, basis_);
     }
 }
 

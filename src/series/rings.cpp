@@ -28,8 +28,11 @@ numeric numeric_value(const ex& e, const exmap& values, bool exact, long digits 
     if (exact) v = normal(v);
     if (!exact || !is_a<numeric>(v)) v = v.evalf();
     if (!is_a<numeric>(v))
-        throw ModelError("a constant of the model does not evaluate to a number: " +
-                                 [&] { std::ostringstream s; s << v; return s.str(); }());
+        throw ModelError("a constant of the model does not evaluate to a number: " + [&] {
+            std::ostringstream s;
+            s << v;
+            return s.str();
+        }());
     return ex_to<numeric>(v);
 }
 }  // namespace
@@ -54,11 +57,15 @@ TaylorRing::Elem TaylorRing::constant(const ex& e) const {
     bool rational = true;
     for (int which = 0; which < 2 && rational; ++which) {
         const ex poly = expand(nd.op(static_cast<std::size_t>(which)));
-        if (!poly.is_polynomial(t_)) { rational = false; break; }
+        if (!poly.is_polynomial(t_)) {
+            rational = false;
+            break;
+        }
         const int degree = poly.degree(t_);
         for (int i = 0; i <= degree && rational; ++i) {
             const ex c = poly.coeff(t_, i);
-            if (!is_a<numeric>(c) || !ex_to<numeric>(c).real().is_rational() || !ex_to<numeric>(c).imag().is_rational()) {
+            if (!is_a<numeric>(c) || !ex_to<numeric>(c).real().is_rational() ||
+                !ex_to<numeric>(c).imag().is_rational()) {
                 rational = false;
                 break;
             }

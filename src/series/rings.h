@@ -61,9 +61,7 @@ public:
 
     static Elem real_part_times2(const Elem& x) { return x.real_part().times(2); }
     static Elem times_ik_power(const Elem& x, long k, int m) { return x.times_ik_power(k, m); }
-    Elem constant(const GiNaC::ex& e) const {
-        return RationalFunction::from_ex(e.subs(values_), *basis_);
-    }
+    Elem constant(const GiNaC::ex& e) const { return RationalFunction::from_ex(e.subs(values_), *basis_); }
     Elem rational(long p, long q) const { return RationalFunction(cln::cl_RA(p) / cln::cl_RA(q), basis_.get()); }
     static GiNaC::ex to_ex(const Elem& x) { return x.canonical().to_ex(); }
     // Each solved coefficient is cancelled against the basis factors once:
@@ -108,7 +106,9 @@ private:
 class TaylorRing : public ExactElementOps<TruncatedSeries> {
 public:
     TaylorRing(GiNaC::exmap values, GiNaC::symbol t, long max_precision)
-        : values_(std::move(values)), t_(std::move(t)), max_precision_(max_precision),
+        : values_(std::move(values)),
+          t_(std::move(t)),
+          max_precision_(max_precision),
           precision_(std::make_shared<SeriesPrecision>()) {
         precision_->current = max_precision;
     }
@@ -156,14 +156,15 @@ public:
         const cln::cl_R ac = a * c, bd = b * d, ad = a * d, bc = b * c;
         // Componentwise, as CLN adds complex numbers, without the temporaries.
         sum = cln::complex(cln::realpart(sum) + (ac - bd), cln::imagpart(sum) + (ad + bc));
-        mirror = cln::complex(cln::realpart(mirror) + (ac + bd), cln::imagpart(mirror) + (conj_second ? bc - ad : ad - bc));
+        mirror =
+            cln::complex(cln::realpart(mirror) + (ac + bd), cln::imagpart(mirror) + (conj_second ? bc - ad : ad - bc));
     }
     static Elem real_part_times2(const Elem& x) { return 2 * cln::realpart(x); }
-    static Elem times_ik_power(const Elem& x, long k, int m) {
-        return x * cln::expt(cln::complex(0, k), m);
-    }
+    static Elem times_ik_power(const Elem& x, long k, int m) { return x * cln::expt(cln::complex(0, k), m); }
     Elem constant(const GiNaC::ex& e) const;
-    Elem rational(long p, long q) const { return cln::cl_float(cln::cl_RA(p) / cln::cl_RA(q), cln::float_format(digits_)); }
+    Elem rational(long p, long q) const {
+        return cln::cl_float(cln::cl_RA(p) / cln::cl_RA(q), cln::float_format(digits_));
+    }
     static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x); }
     static Elem reduce(const Elem& x) { return x; }
     static constexpr bool exact = false;

@@ -56,10 +56,14 @@ ScaledGaussian ScaledGaussian::times_ik_power(long k, int m) const {
     const cln::cl_I km = cln::expt_pos(cln::cl_I(k), static_cast<unsigned long>(m));
     cln::cl_I r = re_ * km, i = im_ * km;
     switch (m % 4) {
-        case 0: return ScaledGaussian(r, i, den_, basis_);
-        case 1: return ScaledGaussian(-i, r, den_, basis_);
-        case 2: return ScaledGaussian(-r, -i, den_, basis_);
-        default: return ScaledGaussian(i, -r, den_, basis_);
+        case 0:
+            return ScaledGaussian(r, i, den_, basis_);
+        case 1:
+            return ScaledGaussian(-i, r, den_, basis_);
+        case 2:
+            return ScaledGaussian(-r, -i, den_, basis_);
+        default:
+            return ScaledGaussian(i, -r, den_, basis_);
     }
 }
 

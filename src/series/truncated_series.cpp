@@ -219,10 +219,17 @@ TruncatedSeries TruncatedSeries::times_ik_power(long k, int m) const {
     fmpz_poly_scalar_mul_fmpz(r.im_, r.im_, km);
     fmpz_clear(km);
     switch (m % 4) {
-        case 0: break;
-        case 1: fmpz_poly_swap(r.re_, r.im_), fmpz_poly_neg(r.re_, r.re_); break;
-        case 2: fmpz_poly_neg(r.re_, r.re_), fmpz_poly_neg(r.im_, r.im_); break;
-        default: fmpz_poly_swap(r.re_, r.im_), fmpz_poly_neg(r.im_, r.im_); break;
+        case 0:
+            break;
+        case 1:
+            fmpz_poly_swap(r.re_, r.im_), fmpz_poly_neg(r.re_, r.re_);
+            break;
+        case 2:
+            fmpz_poly_neg(r.re_, r.re_), fmpz_poly_neg(r.im_, r.im_);
+            break;
+        default:
+            fmpz_poly_swap(r.re_, r.im_), fmpz_poly_neg(r.im_, r.im_);
+            break;
     }
     return r;
 }
@@ -230,8 +237,7 @@ TruncatedSeries TruncatedSeries::times_ik_power(long k, int m) const {
 namespace {
 std::vector<unsigned> largest(const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
     std::vector<unsigned> r(std::max(a.size(), b.size()), 0);
-    for (std::size_t i = 0; i < r.size(); ++i)
-        r[i] = std::max(i < a.size() ? a[i] : 0u, i < b.size() ? b[i] : 0u);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = std::max(i < a.size() ? a[i] : 0u, i < b.size() ? b[i] : 0u);
     return r;
 }
 

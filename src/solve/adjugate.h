@@ -25,8 +25,8 @@ bool is_square(const SquareMatrix<T>& L) {
 
 // det of the submatrix of L on the given rows and columns (same count).
 template <class T>
-T minor_determinant(const SquareMatrix<T>& L, const std::vector<std::size_t>& rows, const std::vector<std::size_t>& cols,
-                    const T& zero) {
+T minor_determinant(const SquareMatrix<T>& L, const std::vector<std::size_t>& rows,
+                    const std::vector<std::size_t>& cols, const T& zero) {
     assert(rows.size() == cols.size() && "a minor takes as many rows as columns");
     if (rows.empty()) return zero;
     if (rows.size() == 1) return L[rows[0]][cols[0]];

@@ -8,7 +8,9 @@ using namespace GiNaC;
 
 HarmonicOperator::HarmonicOperator(LinearCoefficients coefficients, std::size_t equations, std::vector<int> unknowns,
                                    std::vector<TunedRow> tunings)
-    : coefficient_(std::move(coefficients)), equations_(equations), unknowns_(std::move(unknowns)),
+    : coefficient_(std::move(coefficients)),
+      equations_(equations),
+      unknowns_(std::move(unknowns)),
       tunings_(std::move(tunings)) {}
 
 OperatorLayout HarmonicOperator::layout(int k) const {
@@ -32,9 +34,11 @@ matrix HarmonicOperator::matrix(int k) const {
     const ex ik = I * k;
     for (std::size_t r = 0; r < rows.size(); ++r)
         for (std::size_t c = 0; c < l.columns.size(); ++c) {
-            const auto& coeffs = coefficient_[static_cast<std::size_t>(rows[r])][static_cast<std::size_t>(l.columns[c])];
+            const auto& coeffs =
+                coefficient_[static_cast<std::size_t>(rows[r])][static_cast<std::size_t>(l.columns[c])];
             ex entry = 0;
-            for (std::size_t d = 0; d < coeffs.size(); ++d) entry += d == 0 ? coeffs[0] : coeffs[d] * pow(ik, static_cast<int>(d));
+            for (std::size_t d = 0; d < coeffs.size(); ++d)
+                entry += d == 0 ? coeffs[0] : coeffs[d] * pow(ik, static_cast<int>(d));
             L(static_cast<unsigned>(r), static_cast<unsigned>(c)) = expand(entry);
         }
     return L;
@@ -49,9 +53,7 @@ SquareMatrix<ex> entries(const GiNaC::matrix& L) {
 }
 }  // namespace
 
-ex HarmonicOperator::determinant(int k) const {
-    return expand(bristlebot::determinant(entries(matrix(k)), ex(0)));
-}
+ex HarmonicOperator::determinant(int k) const { return expand(bristlebot::determinant(entries(matrix(k)), ex(0))); }
 
 HarmonicOperator::Inverse HarmonicOperator::inverse(int k) const {
     const SquareMatrix<ex> L = entries(matrix(k));

@@ -177,8 +177,8 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
         const std::size_t stride = smallest_orbit.samples.size() / loose.samples.size();
         for (std::size_t s = 0; s < loose.samples.size(); ++s)
             for (std::size_t c = 0; c < n; ++c)
-                rep.tolerance_check =
-                    std::max(rep.tolerance_check, std::abs(smallest_orbit.samples[s * stride][c] - loose.samples[s][c]));
+                rep.tolerance_check = std::max(rep.tolerance_check,
+                                               std::abs(smallest_orbit.samples[s * stride][c] - loose.samples[s][c]));
     }
     rep.floor = std::max(rep.tolerance_check / 10.0, 1e-12 * scale);
 
@@ -227,7 +227,9 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
     }
     j["orbits"] = nlohmann::ordered_json::array();
     for (const auto& o : r.orbits)
-        j["orbits"].push_back({{"eta", o.eta}, {"max_floquet", o.floquet}, {"residual", o.residual},
+        j["orbits"].push_back({{"eta", o.eta},
+                               {"max_floquet", o.floquet},
+                               {"residual", o.residual},
                                {"newton_iterations", o.newton_iterations}});
     add_verdict(j, r);
     return j;
@@ -243,11 +245,11 @@ std::string format_tables(const ModelConvergenceReport& r) {
     };
     os << "verify     model '" << r.model << "' (its own equations, integrated), order K = " << r.order << " at "
        << r.point << "\n";
-    os << "           solved for " << join(r.solved_for) << "; state (" << join(r.state) << "); "
-       << r.program_size << " instructions; integration tol " << short_number(r.tolerance, 1) << "\n";
+    os << "           solved for " << join(r.solved_for) << "; state (" << join(r.state) << "); " << r.program_size
+       << " instructions; integration tol " << short_number(r.tolerance, 1) << "\n";
     os << "\n|x - x_K|: max over the orbit and per harmonic k (|c_k - c_k,K|), observed order in parentheses"
-       << " (predicted " << r.predicted << ", pass if >= " << r.predicted - r.slack << "; * = below the round-off floor "
-       << short_number(r.floor, 3) << ", not judged)\n";
+       << " (predicted " << r.predicted << ", pass if >= " << r.predicted - r.slack
+       << "; * = below the round-off floor " << short_number(r.floor, 3) << ", not judged)\n";
     std::snprintf(buf, sizeof buf, "%-14s", "quantity");
     os << buf;
     for (double e : r.etas) {
@@ -281,8 +283,8 @@ std::string format_tables(const ModelConvergenceReport& r) {
     }
     os << "\norbits: max |Floquet multiplier| ";
     for (const auto& o : r.orbits) os << short_number(o.floquet, 6) << " ";
-    os << "; integration check at the smallest " << r.small << ": |orbit(tol) - orbit(100 tol)| = "
-       << short_number(r.tolerance_check, 3) << "\n";
+    os << "; integration check at the smallest " << r.small
+       << ": |orbit(tol) - orbit(100 tol)| = " << short_number(r.tolerance_check, 3) << "\n";
     os << verdict_lines(r);
     return os.str();
 }

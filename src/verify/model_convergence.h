@@ -39,7 +39,6 @@ struct ModelConvergenceOptions {
     double slack = 0.3;
     ShootingOptions shooting = verify_shooting();
     bool tolerance_check = true;
-
 };
 
 // One measured error per eta and the order observed from the previous eta
@@ -62,11 +61,11 @@ struct ModelConvergenceReport : Verdict {
     std::vector<double> etas;
     std::vector<std::string> state, solved_for;
     std::size_t program_size = 0;
-    std::vector<ErrorSeries> errors;   // every unknown (max, harmonics), then the mean velocity
+    std::vector<ErrorSeries> errors;  // every unknown (max, harmonics), then the mean velocity
     std::vector<OrbitRow> orbits;
     std::vector<double> mean_measured, mean_series;  // the velocity mean, if declared
-    double tolerance_check = 0;   // max |orbit(tol) - orbit(100 tol)| at the smallest eta
-    double floor = 0;             // errors below it are not judged
+    double tolerance_check = 0;                      // max |orbit(tol) - orbit(100 tol)| at the smallest eta
+    double floor = 0;                                // errors below it are not judged
 };
 
 ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model, const ParameterPoint& point,

@@ -77,7 +77,8 @@ private:
         const ScopedDigits precision(ScopedDigits::for_double);
         const ex v = e.evalf();
         if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
-            throw ModelError("model '" + model_.name() + "': the equations contain the non-real constant " + canonical_string(e));
+            throw ModelError("model '" + model_.name() + "': the equations contain the non-real constant " +
+                             canonical_string(e));
         return ex_to<numeric>(v).to_double();
     }
 
@@ -124,7 +125,8 @@ private:
                 negative = negative != t.negative;
                 if (is_a<numeric>(f)) {
                     if (t.text != "1") coefficient = t.text;
-                } else factors.push_back(t.text);
+                } else
+                    factors.push_back(t.text);
             }
             std::sort(factors.begin(), factors.end());
             std::string s = coefficient;
@@ -214,7 +216,8 @@ private:
                 return power_of(e.op(0), n);
             }
             // a^b = exp(b log a)
-            return {unary(OpCode::Exp, binary(OpCode::Mul, compile(expo), unary(OpCode::Log, compile(e.op(0))))), false};
+            return {unary(OpCode::Exp, binary(OpCode::Mul, compile(expo), unary(OpCode::Log, compile(e.op(0))))),
+                    false};
         }
         if (is_a<function>(e)) {
             const std::string name = ex_to<function>(e).get_name();
@@ -307,7 +310,8 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
     }();
     if (equations.size() != tops.size())
         throw ModelError(where + ": verify needs as many equations as unknowns to solve for " + top_list + " (" +
-                         std::to_string(equations.size()) + " equations, " + std::to_string(tops.size()) + " unknowns)");
+                         std::to_string(equations.size()) + " equations, " + std::to_string(tops.size()) +
+                         " unknowns)");
     if (state_.empty()) throw ModelError(where + ": no unknown is differentiated; there is no ODE to integrate");
 
     // A x = -b with A = d(equations)/d(tops): the tops must enter linearly.
@@ -389,8 +393,8 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
     for (const StateEntry& s : state_) {
         std::size_t u = 0;
         while (tops_[u].first != s.function) ++u;
-        const ex rhs = s.derivative + 1 < tops_[u].second ? ex(m.derivative_symbol(s.function, s.derivative + 1))
-                                                          : solution[u];
+        const ex rhs =
+            s.derivative + 1 < tops_[u].second ? ex(m.derivative_symbol(s.function, s.derivative + 1)) : solution[u];
         results.push_back(compiler.compile(rhs));
     }
     for (const std::string& a : algebraic_) {

@@ -60,9 +60,9 @@ private:
     std::shared_ptr<const Model> model_;
     std::vector<StateEntry> state_;
     std::vector<std::string> algebraic_, unknowns_;
-    std::vector<std::pair<std::string, int>> tops_;       // solved-for derivative of each unknown
-    std::vector<GiNaC::ex> parameter_symbols_;            // program inputs after tau, eta
-    std::vector<std::pair<std::string, int>> given_;      // ansatz function, derivative (inputs after those)
+    std::vector<std::pair<std::string, int>> tops_;   // solved-for derivative of each unknown
+    std::vector<GiNaC::ex> parameter_symbols_;        // program inputs after tau, eta
+    std::vector<std::pair<std::string, int>> given_;  // ansatz function, derivative (inputs after those)
     Bytecode program_;
 };
 

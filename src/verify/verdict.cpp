@@ -19,7 +19,8 @@ void check_request(int order, const std::vector<double>& etas) {
     if (order < 0) throw UsageError("--order must be non-negative");
     if (etas.size() < 2) throw UsageError("verify needs at least two values of eta (--eta)");
     for (double e : etas)
-        if (!(e > 0) || !std::isfinite(e)) throw UsageError("every eta must be a positive number (got " + short_number(e) + ")");
+        if (!(e > 0) || !std::isfinite(e))
+            throw UsageError("every eta must be a positive number (got " + short_number(e) + ")");
     for (std::size_t i = 0; i + 1 < etas.size(); ++i)
         if (!(etas[i] > etas[i + 1])) throw UsageError("--eta values must be strictly decreasing");
 }

@@ -34,7 +34,10 @@ double rate(int repeats, long n, const std::function<double(long)>& body) {
         const auto t0 = clock_type::now();
         sink = sink + body(m);
         const double s = std::chrono::duration<double>(clock_type::now() - t0).count();
-        if (s > 0.02 || m > n) { n = std::max<long>(16, static_cast<long>(m * 0.2 / std::max(s, 1e-9))); break; }
+        if (s > 0.02 || m > n) {
+            n = std::max<long>(16, static_cast<long>(m * 0.2 / std::max(s, 1e-9)));
+            break;
+        }
     }
     for (int i = 0; i < repeats; ++i) {
         const auto t0 = clock_type::now();
@@ -80,8 +83,7 @@ int main() {
     };
     std::printf("order 4 mean velocity <w_4>:                       %.3g evaluations/s\n", mv(&g4::mean_velocity_4));
     std::printf("order 4 mean velocity <w_2> (closed form):        %.3g evaluations/s\n", mv(&g4::mean_velocity_2));
-    std::printf("order 4 coefficients(p), all at once:              %.3g evaluations/s\n",
-                rate(7, 20000, [&](long m) {
+    std::printf("order 4 coefficients(p), all at once:              %.3g evaluations/s\n", rate(7, 20000, [&](long m) {
                     double s = 0;
                     g4::Parameters q = p;
                     for (long i = 0; i < m; ++i) {
@@ -91,17 +93,19 @@ int main() {
                     return s;
                 }));
     g6::Parameters p6{};
-    for (const auto& [name, v] : {std::pair<const char*, double>{"xi", 2.0}, {"lambda", 0.5}, {"omega", 2.0}, {"c", 1.0 / 3}, {"tan_alpha", 0.75}})
+    for (const auto& [name, v] : {std::pair<const char*, double>{"xi", 2.0},
+                                  {"lambda", 0.5},
+                                  {"omega", 2.0},
+                                  {"c", 1.0 / 3},
+                                  {"tan_alpha", 0.75}})
         g6::set_parameter(p6, name, v);
     const g6::Coefficients c6 = g6::coefficients(p6);
-    std::printf("order 6 theta(eta, tau) from coefficients:         %.3g evaluations/s\n",
-                rate(7, n, [&](long m) {
+    std::printf("order 6 theta(eta, tau) from coefficients:         %.3g evaluations/s\n", rate(7, n, [&](long m) {
                     double s = 0;
                     for (long i = 0; i < m; ++i) s += g6::theta(c6, 0.1, 1e-6 * static_cast<double>(i));
                     return s;
                 }));
-    std::printf("order 6 coefficients(p), all at once:              %.3g evaluations/s\n",
-                rate(3, 100, [&](long m) {
+    std::printf("order 6 coefficients(p), all at once:              %.3g evaluations/s\n", rate(3, 100, [&](long m) {
                     double s = 0;
                     for (long i = 0; i < m; ++i) s += g6::coefficients(p6).theta_cos[6][0];
                     return s;
@@ -120,8 +124,8 @@ int main() {
             const CppCode c = cpp_code(d, "bristlebot_order" + std::to_string(K));
             cbytes = c.header.size() + c.source.size();
         });
-        std::printf("order %d symbolic: derive %.3f s, LaTeX %.3f s (%zu bytes), C++ %.3f s (%zu bytes)\n", K, derive_s, latex_s,
-                    bytes, cpp_s, cbytes);
+        std::printf("order %d symbolic: derive %.3f s, LaTeX %.3f s (%zu bytes), C++ %.3f s (%zu bytes)\n", K, derive_s,
+                    latex_s, bytes, cpp_s, cbytes);
     }
     return 0;
 }

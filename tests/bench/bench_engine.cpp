@@ -27,7 +27,8 @@ std::size_t terms(const GiNaC::ex& e) {
     return GiNaC::is_a<GiNaC::add>(n) ? n.nops() : 1;
 }
 
-void run(const std::shared_ptr<const Model>& model, const char* label, const std::string& at, int K, int repeats, bool reversal) {
+void run(const std::shared_ptr<const Model>& model, const char* label, const std::string& at, int K, int repeats,
+         bool reversal) {
     DerivationOptions o;
     o.order = K;
     o.reversal = reversal;
@@ -41,8 +42,9 @@ void run(const std::shared_ptr<const Model>& model, const char* label, const std
         size = terms(d.mean_velocity.back());
     }
     std::sort(times.begin(), times.end());
-    std::printf("%-10s K=%-3d reversal=%d  median %9.4f s (%d runs)  peak RSS %8.1f MiB  numerator terms of mean(w_K): %zu\n",
-                label, K, reversal ? 1 : 0, times[times.size() / 2], repeats, peak_mib(), size);
+    std::printf(
+        "%-10s K=%-3d reversal=%d  median %9.4f s (%d runs)  peak RSS %8.1f MiB  numerator terms of mean(w_K): %zu\n",
+        label, K, reversal ? 1 : 0, times[times.size() / 2], repeats, peak_mib(), size);
     std::fflush(stdout);
 }
 
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
         if (K <= max_rational) run(model, "rational", "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", K, K <= 16 ? 3 : 1, false);
     // The two routes side by side (issue 7): at a rational point, and with
     // omega left symbolic (xi = lambda omega^2) so that omega_inv is derived.
-    auto forced = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
+    auto forced =
+        std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model"));
     for (const auto& [label, m] : {std::pair{"tuned", model}, std::pair{"forced", forced}}) {
         run(m, label, "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 8, 5, false);
         run(m, label, "lambda=1/2,tan_alpha=3/4,c=1/3", 8, 5, true);

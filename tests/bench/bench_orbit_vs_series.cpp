@@ -45,20 +45,31 @@ int main() {
     const bristlebot::NGivenSystem system(np, [&](double tau) { return gen::n(coefficients, eta, tau); });
 
     bristlebot::PeriodicOrbit<2> orbit;
-    const double t_orbit = median_seconds([&](int) { orbit = bristlebot::find_periodic_orbit(system, {1.0, 0.0}); }, 51, 1);
-    const double t_mean = median_seconds([&](int i) { sink = sink + gen::mean_velocity_sum(p, eta + 1e-9 * (i & 7)); }, 51, 20000);
-    const double t_sample = median_seconds([&](int i) {
-        sink = sink + gen::theta(coefficients, eta, 0.01 * i) + gen::w(coefficients, eta, 0.01 * i);
-    }, 51, 20000);
-    const double t_period = median_seconds([&](int) {
-        gen::Coefficients c = gen::coefficients(p);
-        double s = 0;
-        for (int i = 0; i < 256; ++i) s += gen::theta(c, eta, 2 * M_PI * i / 256) + gen::w(c, eta, 2 * M_PI * i / 256);
-        sink = sink + s;
-    }, 51, 200);
+    const double t_orbit = median_seconds(
+        [&](int) {
+            orbit = bristlebot::find_periodic_orbit(system, {1.0, 0.0});
+        },
+        51, 1);
+    const double t_mean =
+        median_seconds([&](int i) { sink = sink + gen::mean_velocity_sum(p, eta + 1e-9 * (i & 7)); }, 51, 20000);
+    const double t_sample = median_seconds(
+        [&](int i) { sink = sink + gen::theta(coefficients, eta, 0.01 * i) + gen::w(coefficients, eta, 0.01 * i); }, 51,
+        20000);
+    const double t_period = median_seconds(
+        [&](int) {
+            gen::Coefficients c = gen::coefficients(p);
+            double s = 0;
+            for (int i = 0; i < 256; ++i)
+                s += gen::theta(c, eta, 2 * M_PI * i / 256) + gen::w(c, eta, 2 * M_PI * i / 256);
+            sink = sink + s;
+        },
+        51, 200);
     std::printf("periodic orbit (n-given, residual %.1e)        median %10.3f us\n", orbit.residual, t_orbit * 1e6);
-    std::printf("series: mean velocity sum_j eta^j <w_j>, K = 4  median %10.4f us   orbit/series = %.3g\n", t_mean * 1e6, t_orbit / t_mean);
-    std::printf("series: (theta, w) at one tau (coefficients reused) median %10.4f us   orbit/series = %.3g\n", t_sample * 1e6, t_orbit / t_sample);
-    std::printf("series: coefficients + 256 samples of a period     median %10.3f us   orbit/series = %.3g\n", t_period * 1e6, t_orbit / t_period);
+    std::printf("series: mean velocity sum_j eta^j <w_j>, K = 4  median %10.4f us   orbit/series = %.3g\n",
+                t_mean * 1e6, t_orbit / t_mean);
+    std::printf("series: (theta, w) at one tau (coefficients reused) median %10.4f us   orbit/series = %.3g\n",
+                t_sample * 1e6, t_orbit / t_sample);
+    std::printf("series: coefficients + 256 samples of a period     median %10.3f us   orbit/series = %.3g\n",
+                t_period * 1e6, t_orbit / t_period);
     return orbit.residual < 1e-12 ? 0 : 1;
 }

@@ -61,7 +61,8 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
     return sxy / sxx;
 }
 
-void series(const std::shared_ptr<const Model>& model, const ParameterPoint& pt, RingKind ring, int max_order, int repeats) {
+void series(const std::shared_ptr<const Model>& model, const ParameterPoint& pt, RingKind ring, int max_order,
+            int repeats) {
     DerivationOptions o;
     o.reversal = false;
     o.ring = ring;
@@ -87,7 +88,8 @@ void series(const std::shared_ptr<const Model>& model, const ParameterPoint& pt,
     if (Ks.size() >= 2) {
         // Growth over the two highest orders (the lowest are dominated by start-up costs).
         const std::vector<double> k2(Ks.end() - 2, Ks.end()), t2(ts.end() - 2, ts.end()), m2(ms.end() - 2, ms.end());
-        std::printf("| %-15s | growth | time ~ K^%.2f | memory ~ K^%.2f (last two rows) |\n", label, slope(k2, t2), slope(k2, m2));
+        std::printf("| %-15s | growth | time ~ K^%.2f | memory ~ K^%.2f (last two rows) |\n", label, slope(k2, t2),
+                    slope(k2, m2));
     }
 }
 
@@ -99,7 +101,9 @@ int main(int argc, char** argv) {
     const int repeats = argc > 3 ? std::atoi(argv[3]) : 3;
     const auto model = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot.model"));
     const ParameterPoint pt = ParameterPoint::parse("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", *model);
-    std::printf("numeric rings at xi=2, lambda=1/2, tan_alpha=3/4, c=1/3 (median of %d, peak RSS of the child process)\n", repeats);
+    std::printf(
+        "numeric rings at xi=2, lambda=1/2, tan_alpha=3/4, c=1/3 (median of %d, peak RSS of the child process)\n",
+        repeats);
     std::printf("| ring            |    K |    median   |   peak RSS  |\n|---|---|---|---|\n");
     series(model, pt, RingKind::Double, max_double, repeats);
     series(model, pt, RingKind::Float, max_float, repeats);

@@ -18,7 +18,8 @@ using namespace check;
 namespace {
 
 const bristlebot::Model& forced() {
-    static const bristlebot::Model m = bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model");
+    static const bristlebot::Model m =
+        bristlebot::Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot_forced.model");
     return m;
 }
 
@@ -36,8 +37,10 @@ bool positive_by_form(const ex& e) {
     auto all_positive = [](const ex& p) {
         const ex x = expand(p);
         exvector terms;
-        if (is_a<add>(x)) terms.assign(x.begin(), x.end());
-        else terms.push_back(x);
+        if (is_a<add>(x))
+            terms.assign(x.begin(), x.end());
+        else
+            terms.push_back(x);
         for (const ex& term : terms) {
             ex coefficient = is_a<numeric>(term) ? term : ex(1);
             if (is_a<mul>(term))
@@ -97,7 +100,9 @@ void jacobian() {
     bool ok = true;
     for (unsigned i = 0; i < 3; ++i)
         for (unsigned j = 0; j < 3; ++j) ok = ok && same(J(i, j), printed(i, j));
-    verify(ok, "DG0(q0) from the model equals the Appendix's printed matrix [[0,1,0],[-a,-a xi,-a xi],[0,-lambda,-lambda]]");
+    verify(
+        ok,
+        "DG0(q0) from the model equals the Appendix's printed matrix [[0,1,0],[-a,-a xi,-a xi],[0,-lambda,-lambda]]");
 }
 
 ex characteristic_polynomial(const symbol& x) {
@@ -152,8 +157,8 @@ void engine_operator() {
         if (k == 0) ratio0 = ratio;
         proportional = proportional && same(ratio, ratio0) && !ratio.is_zero();
     }
-    verify(proportional, "engine L(k), k = 0.." + std::to_string(K) + ": det L(k) = " + bristlebot::exact_string(ratio0) +
-                             " * p(ik), p the characteristic polynomial of DG0");
+    verify(proportional, "engine L(k), k = 0.." + std::to_string(K) + ": det L(k) = " +
+                             bristlebot::exact_string(ratio0) + " * p(ik), p the characteristic polynomial of DG0");
     // p(ik) = Re + i Im with Im = k (a - k^2), Re = a lambda - (lambda + a xi) k^2.
     const realsymbol k("k");
     const ex pik = expand(p.subs(x == I * k));

@@ -43,7 +43,9 @@ void routes_agree() {
                       bristlebot::exact_string(b) + "; ";
         }
     }
-    verify(ok, "at c = 0: forced mean-velocity series in r0 = tuned series composed with eta(r0), exactly through order 6", detail);
+    verify(ok,
+           "at c = 0: forced mean-velocity series in r0 = tuned series composed with eta(r0), exactly through order 6",
+           detail);
     verify(!forced.mean_velocity[2].is_zero(), "forced route: mean(w_2) != 0");
 }
 

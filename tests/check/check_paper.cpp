@@ -34,7 +34,8 @@ void zero_order() {
 void first_order() {
     const auto& d = order2();
     verify_equal(d.cos_coefficient("theta", 1, 1), th1c, "(coeffone) theta_1^c = -xi/(1+(xi-lambda)^2)");
-    verify_equal(d.sin_coefficient("theta", 1, 1), th1s, "(coeffone) theta_1^s = (1-lambda(xi-lambda))/(1+(xi-lambda)^2)");
+    verify_equal(d.sin_coefficient("theta", 1, 1), th1s,
+                 "(coeffone) theta_1^s = (1-lambda(xi-lambda))/(1+(xi-lambda)^2)");
     verify_equal(d.cos_coefficient("w", 1, 1), w1c, "(coeffone) w_1^c = lambda(xi-lambda)/(1+(xi-lambda)^2)");
     verify_equal(d.sin_coefficient("w", 1, 1), w1s, "(coeffone) w_1^s = -lambda/(1+(xi-lambda)^2)");
     verify(d.series.at("theta")[1].size() == 1 && d.series.at("w")[1].size() == 1,
@@ -82,8 +83,9 @@ void tuning_matrix() {
                  "(tuning, corrected) 4 (sigma omega/chi)^2 theta_2^c - n_2^c = 0");
     verify_equal(4 * k2 * d.sin_coefficient("theta", 2, 2) - d.sin_coefficient("n", 2, 2), 0,
                  "(tuning, corrected) 4 (sigma omega/chi)^2 theta_2^s - n_2^s = 0");
-    verify(!same(k2 * d.cos_coefficient("theta", 2, 2) - d.cos_coefficient("n", 2, 2), 0),
-           "erratum E2: the printed condition (sigma omega/chi)^2 theta_2^c - n_2^c = 0 does not hold for the tuned n_2");
+    verify(
+        !same(k2 * d.cos_coefficient("theta", 2, 2) - d.cos_coefficient("n", 2, 2), 0),
+        "erratum E2: the printed condition (sigma omega/chi)^2 theta_2^c - n_2^c = 0 does not hold for the tuned n_2");
     // Solvability: det(4 (sigma omega/chi)^2 Theta_2 - Id) != 0 for xi > 0.
     const matrix A = Theta2.mul_scalar(4 * k2).sub(ex_to<matrix>(unit_matrix(2)));
     const ex det = normal(A.determinant());
@@ -98,10 +100,12 @@ void forcing_first_order() {
     verify_equal(d.cos_coefficient("f", 1, 1), k2 * th1c, "(f1) f_1^c = (sigma omega/chi)^2 theta_1^c");
     verify_equal(d.sin_coefficient("f", 1, 1), k2 * th1s - 1, "(f1) f_1^s = (sigma omega/chi)^2 theta_1^s - 1");
     const ex rho_paper = pow(t, 2) * sqrt(pow(th1c, 2) + pow(th1s - 1 / k2, 2));
-    verify_equal(pow(d.rho, 2), pow(rho_paper, 2), "(f1) rho_omega = (sigma/chi)^2 sqrt(theta_1c^2 + (theta_1s - chi^2/(sigma omega)^2)^2)");
+    verify_equal(pow(d.rho, 2), pow(rho_paper, 2),
+                 "(f1) rho_omega = (sigma/chi)^2 sqrt(theta_1c^2 + (theta_1s - chi^2/(sigma omega)^2)^2)");
     // phi: f_1 = omega^2 rho sin(tau - phi) means tan(phi) = -f_1^c/f_1^s.
     const ex tan_engine = -d.cos_coefficient("f", 1, 1) / d.sin_coefficient("f", 1, 1);
-    const ex tan_paper = (1 / k2 - th1s) / th1c;  // printed: phi = arctan((chi^2/(sigma^2 omega^2) - theta_1^s)/theta_1^c)
+    const ex tan_paper =
+        (1 / k2 - th1s) / th1c;  // printed: phi = arctan((chi^2/(sigma^2 omega^2) - theta_1^s)/theta_1^c)
     const exmap pt{{xi, 2}, {lambda, numeric(1, 2)}, {omega, 2}, {t, numeric(3, 4)}, {c, numeric(1, 3)}};
     const double phi = ex_to<numeric>(d.phi.subs(pt).evalf()).to_double();
     const double te = ex_to<numeric>(tan_engine.subs(pt).evalf()).to_double();
@@ -112,7 +116,8 @@ void forcing_first_order() {
 
 void reversal() {
     const bristlebot::Derivation d = derive_at(4);
-    verify(!d.omega_inv.empty() && same(d.omega_inv[0], 1), "(invform) omega_inv = 1 at leading order: Omega_inv = sqrt(k/M)/(L chi)");
+    verify(!d.omega_inv.empty() && same(d.omega_inv[0], 1),
+           "(invform) omega_inv = 1 at leading order: Omega_inv = sqrt(k/M)/(L chi)");
     verify(d.omega_inv.size() == 3 && d.omega_inv[1].is_zero() && !d.omega_inv[2].is_zero(),
            "omega_inv = 1 + eta^2 delta_2 + O(eta^4): odd corrections vanish, delta_2 != 0");
     // delta_2 = -mean(w_4)(omega=1)/ d mean(w_2)/d omega (omega=1), with xi = lambda omega^2.
@@ -120,7 +125,8 @@ void reversal() {
     const ex v4 = d.mean_velocity[4].subs(xi == lambda * pow(omega, 2));
     const ex slope = normal(v2.diff(ex_to<symbol>(omega)).subs(omega == 1));
     verify_equal(slope, -lambda, "d w*/d omega = -lambda at omega = 1 (xi = lambda omega^2)");
-    verify_equal(d.omega_inv[2], -normal(v4.subs(omega == 1)) / slope, "delta_2 = -mean(w_4)/(d w*/d omega) at omega = 1");
+    verify_equal(d.omega_inv[2], -normal(v4.subs(omega == 1)) / slope,
+                 "delta_2 = -mean(w_4)/(d w*/d omega) at omega = 1");
 }
 
 void self_check_symbolic() {

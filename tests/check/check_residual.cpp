@@ -65,7 +65,8 @@ void rings_agree() {
                 compared += 2;
             }
     for (int j = 0; j <= K; ++j) ok = ok && same(sym_d.mean_velocity[j].subs(pt), num_d.mean_velocity[j]);
-    verify(ok, "symbolic order-4 coefficients at the point equal the exact-ring ones (" + std::to_string(compared) + " coefficients)");
+    verify(ok, "symbolic order-4 coefficients at the point equal the exact-ring ones (" + std::to_string(compared) +
+                   " coefficients)");
 }
 
 void parity() {
@@ -73,7 +74,8 @@ void parity() {
     bool ok = true;
     for (const auto& name : d.series_names)
         for (int j = 0; j <= 6; ++j)
-            for (const auto& h : d.series.at(name)[static_cast<std::size_t>(j)]) ok = ok && (h.k <= j) && ((j - h.k) % 2 == 0);
+            for (const auto& h : d.series.at(name)[static_cast<std::size_t>(j)])
+                ok = ok && (h.k <= j) && ((j - h.k) % 2 == 0);
     verify(ok, "order j carries only harmonics k <= j with k = j (mod 2)");
     bool tuned = true;
     for (int j = 2; j <= 6; ++j)
@@ -131,11 +133,14 @@ void numeric_rings() {
                         const bristlebot::ScopedDigits precision(80);
                         return ex_to<numeric>((abs((f - e).evalf()) / scale).evalf());
                     }();
-                    if (!nd.is_zero()) worst_float_log10 = std::max(worst_float_log10, ex_to<numeric>(log(nd).evalf()).to_double() / std::log(10.0));
+                    if (!nd.is_zero())
+                        worst_float_log10 =
+                            std::max(worst_float_log10, ex_to<numeric>(log(nd).evalf()).to_double() / std::log(10.0));
                 }
     std::ostringstream wd;
     wd << std::scientific << std::setprecision(2) << worst_double;
-    verify(worst_double < 1e-12, "complex<double> ring agrees with the exact ring at K = 8 (worst relative " + wd.str() + ")");
+    verify(worst_double < 1e-12,
+           "complex<double> ring agrees with the exact ring at K = 8 (worst relative " + wd.str() + ")");
     verify(worst_float_log10 < -45, "50-digit CLN float ring agrees with the exact ring at K = 8 (worst relative 1e" +
                                         std::to_string(static_cast<int>(worst_float_log10)) + ")");
 }

@@ -39,9 +39,12 @@ void mean_velocity_agrees(int K, const std::string& at, const std::string& label
     std::string detail;
     const int diff = first_difference(map.tuned_mean_velocity(), map.forced_mean_velocity(), detail);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    verify(diff < 0, "eps fixed, " + label + ": forced mean velocity in r0, composed with r0(eta) and c' = c eta^2/r0^2, "
-                     "equals the tuned series exactly through eta^" + std::to_string(K) + " (" +
-                     std::to_string(seconds).substr(0, 5) + " s)", detail);
+    verify(diff < 0,
+           "eps fixed, " + label +
+               ": forced mean velocity in r0, composed with r0(eta) and c' = c eta^2/r0^2, "
+               "equals the tuned series exactly through eta^" +
+               std::to_string(K) + " (" + std::to_string(seconds).substr(0, 5) + " s)",
+           detail);
     // Not vacuous: mean(w_4) depends on c, and c' = c/Q differs from c, so
     // the eps relation between the orderings is exercised.
     if (K >= 4) {
@@ -56,7 +59,8 @@ void eps_fixed_symbolic() { mean_velocity_agrees(4, "", "all parameters symbolic
 
 void eps_fixed_point() {
     mean_velocity_agrees(8, "xi=2,lambda=1/2,tan_alpha=3/4", "xi=2, lambda=1/2, tan_alpha=3/4, c symbolic");
-    mean_velocity_agrees(8, "xi=1/3,lambda=5/2,omega=3/7,tan_alpha=2", "xi=1/3, lambda=5/2, omega=3/7, tan_alpha=2, c symbolic");
+    mean_velocity_agrees(8, "xi=1/3,lambda=5/2,omega=3/7,tan_alpha=2",
+                         "xi=1/3, lambda=5/2, omega=3/7, tan_alpha=2, c symbolic");
 }
 
 void time_shift(int K, const std::string& at, const std::string& label) {
@@ -67,8 +71,9 @@ void time_shift(int K, const std::string& at, const std::string& label) {
         for (int k = 0; k <= K; ++k) {
             std::string detail;
             const int diff = first_difference(map.tuned_harmonic(name, k), map.forced_harmonic(name, k), detail);
-            verify(diff < 0, label + ": harmonic " + std::to_string(k) + " of " + name +
-                                 ": forced route at tau - Phi equals the tuned route through eta^" + std::to_string(K),
+            verify(diff < 0,
+                   label + ": harmonic " + std::to_string(k) + " of " + name +
+                       ": forced route at tau - Phi equals the tuned route through eta^" + std::to_string(K),
                    detail);
         }
 }
@@ -82,7 +87,8 @@ void time_shift_point() {
 // sum_p coefficients[p] s^p with the given substitutions, in 30 digits.
 numeric evaluate(const std::vector<ex>& coefficients, const ex& s, const exmap& values) {
     ex total = 0;
-    for (std::size_t p = 0; p < coefficients.size(); ++p) total += coefficients[p].subs(values) * pow(s, static_cast<int>(p));
+    for (std::size_t p = 0; p < coefficients.size(); ++p)
+        total += coefficients[p].subs(values) * pow(s, static_cast<int>(p));
     return ex_to<numeric>(total.evalf());
 }
 
@@ -98,7 +104,8 @@ void reversal_amplitudes() {
     const numeric c(1, 3);
     bristlebot::DerivationOptions o;
     o.order = K;
-    const auto tuned = bristlebot::derive(bristlebot_model(), bristlebot::ParameterPoint::parse(at, *bristlebot_model()), o);
+    const auto tuned =
+        bristlebot::derive(bristlebot_model(), bristlebot::ParameterPoint::parse(at, *bristlebot_model()), o);
     const auto forced = bristlebot::derive(forced_model(), bristlebot::ParameterPoint::parse(at, *forced_model()), o);
     const ex omega = sym("omega"), c_tuned = sym("c"), c_forced = forced_model()->symbols().at("c");
     verify(tuned.omega_inv.size() == 5 && forced.omega_inv.size() == 5 && !tuned.omega_inv[4].is_zero(),
@@ -122,8 +129,10 @@ void reversal_amplitudes() {
         orders += std::to_string(order).substr(0, 5) + " ";
         rate_ok = rate_ok && order >= 6 - 0.3;
     }
-    verify(rate_ok && gaps.back() < 1e-6, "reversal frequency: tuned and forced routes agree for the same r0 and eps, "
-                                          "the difference falling as eta^6 (observed orders " + orders + ")");
+    verify(rate_ok && gaps.back() < 1e-6,
+           "reversal frequency: tuned and forced routes agree for the same r0 and eps, "
+           "the difference falling as eta^6 (observed orders " +
+               orders + ")");
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ inline bool same(const GiNaC::ex& a, const GiNaC::ex& b) { return GiNaC::normal(
 
 inline void verify_equal(const GiNaC::ex& engine, const GiNaC::ex& expected, const std::string& what) {
     const bool ok = same(engine, expected);
-    verify(ok, what, "engine:   " + bristlebot::exact_string(engine) + "\n      expected: " + bristlebot::exact_string(expected));
+    verify(ok, what,
+           "engine:   " + bristlebot::exact_string(engine) + "\n      expected: " + bristlebot::exact_string(expected));
 }
 
 inline std::shared_ptr<const bristlebot::Model> bristlebot_model() {

@@ -11,15 +11,25 @@ static bool token(std::istream& in, std::string& t) {
     t.clear();
     char ch;
     while (in.get(ch)) {
-        if (ch == '#') { std::string rest; std::getline(in, rest); continue; }
-        if (std::isspace(static_cast<unsigned char>(ch))) { if (!t.empty()) return true; continue; }
+        if (ch == '#') {
+            std::string rest;
+            std::getline(in, rest);
+            continue;
+        }
+        if (std::isspace(static_cast<unsigned char>(ch))) {
+            if (!t.empty()) return true;
+            continue;
+        }
         t += ch;
     }
     return !t.empty();
 }
 
 int main(int argc, char** argv) {
-    if (argc < 2) { std::cerr << "usage: ppm_nonwhite FILE.ppm [MIN]\n"; return 2; }
+    if (argc < 2) {
+        std::cerr << "usage: ppm_nonwhite FILE.ppm [MIN]\n";
+        return 2;
+    }
     std::ifstream in(argv[1], std::ios::binary);
     std::string magic, w, h, maxval;
     if (!token(in, magic) || magic != "P6" || !token(in, w) || !token(in, h) || !token(in, maxval)) {
@@ -27,10 +37,16 @@ int main(int argc, char** argv) {
         return 2;
     }
     const long width = std::stol(w), height = std::stol(h), maxv = std::stol(maxval);
-    if (maxv > 255) { std::cerr << "16-bit PPM not supported\n"; return 2; }
+    if (maxv > 255) {
+        std::cerr << "16-bit PPM not supported\n";
+        return 2;
+    }
     std::vector<unsigned char> px(static_cast<std::size_t>(width * height * 3));
     in.read(reinterpret_cast<char*>(px.data()), static_cast<std::streamsize>(px.size()));
-    if (in.gcount() != static_cast<std::streamsize>(px.size())) { std::cerr << "truncated PPM\n"; return 2; }
+    if (in.gcount() != static_cast<std::streamsize>(px.size())) {
+        std::cerr << "truncated PPM\n";
+        return 2;
+    }
     long dark = 0;
     for (std::size_t i = 0; i < px.size(); i += 3)
         if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ++dark;

@@ -54,7 +54,8 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
     opts.order = order;
     const Derivation d = derive(model, ParameterPoint::parse(at, *model), opts);
     const auto expected = cpp_entries(d);
-    REQUIRE_MESSAGE(expected.size() == count, "order " << order << ": " << count << " generated entries, engine has " << expected.size());
+    REQUIRE_MESSAGE(expected.size() == count,
+                    "order " << order << ": " << count << " generated entries, engine has " << expected.size());
     double worst = 0;
     for (const auto& point : points) {
         Params p;
@@ -67,7 +68,8 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
         }
         for (std::size_t i = 0; i < count; ++i) {
             if (expected[i].first != entries[i].name) {
-                FAIL_CHECK("order " << order << ": entry " << i << " is " << entries[i].name << ", expected " << expected[i].first);
+                FAIL_CHECK("order " << order << ": entry " << i << " is " << entries[i].name << ", expected "
+                                    << expected[i].first);
                 continue;
             }
             const double want = exact_value(d, expected[i].second, subs);
@@ -76,7 +78,8 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
             worst = std::max(worst, err);
             if (!close(got, want, 1e-13)) {
                 char line[200];
-                std::snprintf(line, sizeof line, "order %d %s: generated %.17g exact %.17g (error %.3g)", order, entries[i].name, got, want, err);
+                std::snprintf(line, sizeof line, "order %d %s: generated %.17g exact %.17g (error %.3g)", order,
+                              entries[i].name, got, want, err);
                 FAIL_CHECK(line);
             }
         }
@@ -94,7 +97,8 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
         const double want = exact_value(d, sum, subs), dwant = exact_value(d, dsum, subs);
         const double got = theta(c, 0.1, 0.7), dgot = theta_dot(c, 0.1, 0.7);
         char line[200];
-        std::snprintf(line, sizeof line, "order %d theta(eta, tau): %.17g vs %.17g, theta_dot %.17g vs %.17g", order, got, want, dgot, dwant);
+        std::snprintf(line, sizeof line, "order %d theta(eta, tau): %.17g vs %.17g, theta_dot %.17g vs %.17g", order,
+                      got, want, dgot, dwant);
         CHECK_MESSAGE((close(got, want, 1e-13) && close(dgot, dwant, 1e-12)), line);
     }
     std::printf("order %d%s: %zu functions checked at %zu points, worst relative error %.3g\n", order,
@@ -106,14 +110,18 @@ void check(int order, const std::string& at, const Entry* entries, std::size_t c
 namespace g = bristlebot::generated;
 
 TEST_CASE("bristlebot_order2") {
-    check<g::bristlebot_order2::Parameters>(2, "", g::bristlebot_order2::entries, g::bristlebot_order2::entry_count, g::bristlebot_order2::set_parameter,
-                                 g::bristlebot_order2::coefficients, g::bristlebot_order2::theta, g::bristlebot_order2::theta_dot);
+    check<g::bristlebot_order2::Parameters>(2, "", g::bristlebot_order2::entries, g::bristlebot_order2::entry_count,
+                                            g::bristlebot_order2::set_parameter, g::bristlebot_order2::coefficients,
+                                            g::bristlebot_order2::theta, g::bristlebot_order2::theta_dot);
 }
 TEST_CASE("bristlebot_order4") {
-    check<g::bristlebot_order4::Parameters>(4, "", g::bristlebot_order4::entries, g::bristlebot_order4::entry_count, g::bristlebot_order4::set_parameter,
-                                 g::bristlebot_order4::coefficients, g::bristlebot_order4::theta, g::bristlebot_order4::theta_dot);
+    check<g::bristlebot_order4::Parameters>(4, "", g::bristlebot_order4::entries, g::bristlebot_order4::entry_count,
+                                            g::bristlebot_order4::set_parameter, g::bristlebot_order4::coefficients,
+                                            g::bristlebot_order4::theta, g::bristlebot_order4::theta_dot);
 }
 TEST_CASE("bristlebot_order6") {
-    check<g::bristlebot_order6::Parameters>(6, BRISTLEBOT_ORDER6_AT, g::bristlebot_order6::entries, g::bristlebot_order6::entry_count, g::bristlebot_order6::set_parameter,
-                                 g::bristlebot_order6::coefficients, g::bristlebot_order6::theta, g::bristlebot_order6::theta_dot);
+    check<g::bristlebot_order6::Parameters>(6, BRISTLEBOT_ORDER6_AT, g::bristlebot_order6::entries,
+                                            g::bristlebot_order6::entry_count, g::bristlebot_order6::set_parameter,
+                                            g::bristlebot_order6::coefficients, g::bristlebot_order6::theta,
+                                            g::bristlebot_order6::theta_dot);
 }

@@ -38,9 +38,9 @@ struct Generated {
     double (*mean_velocity_sum)(const Parameters&, double);
 };
 
-#define BRISTLEBOT_GENERATED(ns)                                                                                   \
-    Generated<ns::Parameters, ns::Coefficients> {                                                                  \
-        ns::order, ns::set_parameter, ns::coefficients, ns::theta, ns::w, ns::n, ns::mean_velocity_sum            \
+#define BRISTLEBOT_GENERATED(ns)                                                                       \
+    Generated<ns::Parameters, ns::Coefficients> {                                                      \
+        ns::order, ns::set_parameter, ns::coefficients, ns::theta, ns::w, ns::n, ns::mean_velocity_sum \
     }
 
 struct Point {
@@ -82,7 +82,8 @@ void check_against_integration(const Generated<Parameters, Coefficients>& g, con
             system, {g.theta(coefficients, eta, 0.0), g.w(coefficients, eta, 0.0)}, shooting);
         Row r{eta, 0, 0, 0, orbit.spectral_radius(), orbit.residual};
         for (std::size_t k = 0; k < orbit.samples.size(); ++k) {
-            r.err_theta = std::max(r.err_theta, std::fabs(orbit.samples[k][0] - g.theta(coefficients, eta, orbit.t[k])));
+            r.err_theta =
+                std::max(r.err_theta, std::fabs(orbit.samples[k][0] - g.theta(coefficients, eta, orbit.t[k])));
             r.err_w = std::max(r.err_w, std::fabs(orbit.samples[k][1] - g.w(coefficients, eta, orbit.t[k])));
         }
         r.err_mean = std::fabs(orbit.mean[1] - g.mean_velocity_sum(p, eta));
@@ -104,9 +105,10 @@ void check_against_integration(const Generated<Parameters, Coefficients>& g, con
         }
     }
 
-    std::printf("generated bristlebot_order%d against the integrated n-given orbit "
-                "(xi=2, lambda=1/2, omega=2, c=1/3, tan_alpha=3/4; predicted order %d, pass >= %.1f)\n",
-                K, K + 1, need);
+    std::printf(
+        "generated bristlebot_order%d against the integrated n-given orbit "
+        "(xi=2, lambda=1/2, omega=2, c=1/3, tan_alpha=3/4; predicted order %d, pass >= %.1f)\n",
+        K, K + 1, need);
     std::printf("%8s %12s %7s %12s %7s %12s %7s %9s %9s\n", "eta", "err theta", "order", "err w", "order", "err mean w",
                 "order", "|Floquet|", "residual");
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -126,8 +128,8 @@ void check_against_integration(const Generated<Parameters, Coefficients>& g, con
         CHECK(ow >= need);
         CHECK(om >= need);
     }
-    std::printf("integration error estimate (|tol - 100 tol| / 100): state %.3g, mean %.3g\n\n", tolerance_check_state / 100,
-                tolerance_check_mean / 100);
+    std::printf("integration error estimate (|tol - 100 tol| / 100): state %.3g, mean %.3g\n\n",
+                tolerance_check_state / 100, tolerance_check_mean / 100);
     for (const Row& r : rows) {
         INFO("eta = ", r.eta);
         CHECK(r.floquet < 1.0);

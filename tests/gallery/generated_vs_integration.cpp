@@ -88,13 +88,15 @@ TEST_CASE(GALLERY_MODEL) {
             }
             columns[c++].error.push_back(err);
         }
-        if (GALLERY_HAS_VELOCITY) columns[c].error.push_back(std::abs(periodic_mean(velocity) - gen::mean_velocity_sum(p, eta)));
+        if (GALLERY_HAS_VELOCITY)
+            columns[c].error.push_back(std::abs(periodic_mean(velocity) - gen::mean_velocity_sum(p, eta)));
     }
 
     const double floor = 1e-11 * scale, need = K + 1 - 0.3;
-    std::printf("generated C++ (%s, order %d at %s) vs the integrated orbit; observed order in parentheses,\n"
-                "pass if >= %.1f; * = below the round-off floor %.1e (not judged)\n%-16s",
-                GALLERY_MODEL, K, GALLERY_AT, need, floor, "quantity");
+    std::printf(
+        "generated C++ (%s, order %d at %s) vs the integrated orbit; observed order in parentheses,\n"
+        "pass if >= %.1f; * = below the round-off floor %.1e (not judged)\n%-16s",
+        GALLERY_MODEL, K, GALLERY_AT, need, floor, "quantity");
     for (double eta : etas) {
         char head[32];
         std::snprintf(head, sizeof head, "eta=%g", eta);
@@ -112,8 +114,8 @@ TEST_CASE(GALLERY_MODEL) {
                 const double order = std::log(col.error[i - 1] / col.error[i]) / std::log(etas[i - 1] / etas[i]);
                 std::snprintf(cell + n, sizeof cell - std::size_t(n), " (%.2f)", order);
                 ++judged;
-                CHECK_MESSAGE(order >= need, col.name << ", eta " << etas[i - 1] << " -> " << etas[i] << ": observed order "
-                                                      << order << ", need >= " << need);
+                CHECK_MESSAGE(order >= need, col.name << ", eta " << etas[i - 1] << " -> " << etas[i]
+                                                      << ": observed order " << order << ", need >= " << need);
             }
             std::printf(" %18s", cell);
         }

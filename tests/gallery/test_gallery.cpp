@@ -94,7 +94,8 @@ TEST_CASE("modulated_pole_closed_form") {
             ex want = 0;
             if (k <= j && (j - k) % 2 == 0) {
                 const GiNaC::numeric binom = GiNaC::binomial(GiNaC::numeric(j), GiNaC::numeric((j - k) / 2));
-                want = (k == 0 ? 1 : 2) * binom * GiNaC::pow(GiNaC::numeric(2), -j) * GiNaC::pow(-1, j) / GiNaC::pow(a, j + 1);
+                want = (k == 0 ? 1 : 2) * binom * GiNaC::pow(GiNaC::numeric(2), -j) * GiNaC::pow(-1, j) /
+                       GiNaC::pow(a, j + 1);
             }
             CHECK_MESSAGE(same(d.cos_coefficient("x", j, k), want), "order ", j, " harmonic ", k);
             CHECK(d.sin_coefficient("x", j, k).is_zero());
@@ -112,7 +113,8 @@ TEST_CASE("shaken_floor_is_the_forced_bristlebot") {
     const Derivation f = derived(gallery("bristlebot_forced"), "xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=16/3", K);
     REQUIRE(s.mean_velocity.size() == std::size_t(K + 1));
     REQUIRE(f.mean_velocity.size() == std::size_t(K + 1));
-    for (int j = 0; j <= K; ++j) CHECK(same(s.mean_velocity[std::size_t(j)], f.mean_velocity[std::size_t(j)] / GiNaC::pow(4, j)));
+    for (int j = 0; j <= K; ++j)
+        CHECK(same(s.mean_velocity[std::size_t(j)], f.mean_velocity[std::size_t(j)] / GiNaC::pow(4, j)));
     CHECK(!s.mean_velocity[2].is_zero());
 }
 
@@ -136,7 +138,8 @@ TEST_CASE("bristlebot_model_file_matches_ngiven_system") {
     for (double eta : {0.2, 0.05}) {
         const CompiledRhs rhs = sys.instantiate(d, eta, K);
         const TrigSeries n = verify::ModelSystem::truncated(d, "n", eta, K);
-        const NGivenSystem hand(NormalizedParams{2.0, 0.5, 2.0, alpha, eta * eta / 3.0}, [&](double t) { return n.value(t); });
+        const NGivenSystem hand(NormalizedParams{2.0, 0.5, 2.0, alpha, eta * eta / 3.0},
+                                [&](double t) { return n.value(t); });
         const CompiledSystem<2> model(rhs);
         double worst = 0;
         for (double theta : {0.7, 1.0, 1.3})
@@ -152,7 +155,8 @@ TEST_CASE("bristlebot_model_file_matches_ngiven_system") {
                 }
         CHECK(worst <= 1e-12);
         ShootingOptions so = verify::verify_shooting();
-        const auto th = verify::ModelSystem::truncated(d, "theta", eta, K), wk = verify::ModelSystem::truncated(d, "w", eta, K);
+        const auto th = verify::ModelSystem::truncated(d, "theta", eta, K),
+                   wk = verify::ModelSystem::truncated(d, "w", eta, K);
         const auto oh = find_periodic_orbit(hand, {th.value(0), wk.value(0)}, so);
         const CompiledOrbit om = find_compiled_orbit(rhs, {th.value(0), wk.value(0)}, so);
         double orbit = 0;
@@ -257,13 +261,16 @@ TEST_CASE("unintegrable_models") {
     CHECK(system_error(head + "equation x'^2 + x - eta*cos(tau)\nequation y' + y\n") ==
           "model 'm': equation 1 is not linear in x', y' (verify solves the equations for the highest derivatives)");
     CHECK(system_error(head + "equation x' + y\nequation x - eta*cos(tau)\n") ==
-          "model 'm': equation 2 involves none of x', y (an algebraic relation between the unknowns cannot be integrated)");
+          "model 'm': equation 2 involves none of x', y (an algebraic relation between the unknowns cannot be "
+          "integrated)");
     CHECK(system_error(head + "equation x' + y' + x - eta*cos(tau)\nequation 2*x' + 2*y' + y\n") ==
           "model 'm': the equations cannot be solved for x', y' (their coefficient matrix is singular)");
     CHECK(system_error(head + "equation x*x'' + a*x - eta*cos(tau)\nequation y' + y\n") ==
-          "model 'm': the equations cannot be solved for x'', y' at the zero-order state (their coefficient matrix is singular there)");
+          "model 'm': the equations cannot be solved for x'', y' at the zero-order state (their coefficient matrix is "
+          "singular there)");
     CHECK(system_error(head + "equation x' + a*x - eta*cos(tau)\n") ==
           "test.model: 1 equation for 2 unknown functions (the model needs one equation per unknown)");
-    CHECK(system_error("model m \"m\"\nsmall eta\nunknown x = 0\nunknown y = 0\nequation x - eta*cos(tau)\nequation y - x\n") ==
+    CHECK(system_error(
+              "model m \"m\"\nsmall eta\nunknown x = 0\nunknown y = 0\nequation x - eta*cos(tau)\nequation y - x\n") ==
           "model 'm': no unknown is differentiated; there is no ODE to integrate");
 }

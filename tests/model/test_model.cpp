@@ -27,7 +27,8 @@ std::shared_ptr<const Model> load(const std::string& text) {
     return std::make_shared<const Model>(Model::from_text(text, "test.model"));
 }
 
-Derivation run(const std::shared_ptr<const Model>& m, int K, const std::string& at = "", RingKind ring = RingKind::Automatic) {
+Derivation run(const std::shared_ptr<const Model>& m, int K, const std::string& at = "",
+               RingKind ring = RingKind::Automatic) {
     DerivationOptions o;
     o.order = K;
     o.ring = ring;
@@ -45,8 +46,10 @@ ex engine_laurent(const Derivation& d, const std::string& name, int j) {
     const symbol& z = zsym();
     ex sum = 0;
     for (const Harmonic& h : d.series.at(name)[static_cast<std::size_t>(j)]) {
-        if (h.k == 0) sum += h.cos;
-        else sum += h.cos * (pow(z, h.k) + pow(z, -h.k)) / 2 + h.sin * (pow(z, h.k) - pow(z, -h.k)) / (2 * I);
+        if (h.k == 0)
+            sum += h.cos;
+        else
+            sum += h.cos * (pow(z, h.k) + pow(z, -h.k)) / 2 + h.sin * (pow(z, h.k) - pow(z, -h.k)) / (2 * I);
     }
     return expand(sum);
 }
@@ -64,7 +67,8 @@ void check_closed_form(const Derivation& d, const std::string& name, const ex& f
     for (int j = 0; j <= K; ++j) {
         const ex engine = engine_laurent(d, name, j);
         const ex expected = closed_form_laurent(f, small, c, s, j);
-        INFO(name, " at order ", j, ": engine ", canonical_string(engine), ", closed form ", canonical_string(expected));
+        INFO(name, " at order ", j, ": engine ", canonical_string(engine), ", closed form ",
+             canonical_string(expected));
         CHECK(normal(engine - expected).is_zero());
     }
 }
@@ -114,7 +118,8 @@ TEST_CASE("parser_any_order") {
     }
     std::string reversed;
     for (auto it = statements.rbegin(); it != statements.rend(); ++it) reversed += *it;
-    const auto original = std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot.model"));
+    const auto original =
+        std::make_shared<const Model>(Model::from_file(BRISTLEBOT_DERIVATIONS_DIR "/bristlebot.model"));
     const auto shuffled = load(reversed);
     const std::string at = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3";
     const Derivation a = run(original, 4, at), b = run(shuffled, 4, at);
@@ -135,7 +140,8 @@ TEST_CASE("parser_long_line") {
 }
 
 TEST_CASE("parser_immutable") {
-    const auto m = load("model m\nsmall eta\nparameter a > 0\nexample a=3/2\nunknown x = 0\nequation x''' + x' + a*x - eta*cos(tau)\n");
+    const auto m = load(
+        "model m\nsmall eta\nparameter a > 0\nexample a=3/2\nunknown x = 0\nequation x''' + x' + a*x - eta*cos(tau)\n");
     CHECK(m->example_point() == "a=3/2");
     CHECK(m->max_derivative("x") == 3);
     CHECK(m->derivative_symbol("x", 3).get_name() == "x__d3");
@@ -216,12 +222,15 @@ TEST_CASE("numeric_wrong_zero_order") {
         } catch (const ModelError& e) {
             const std::string what = e.what();
             const std::string value = ring == RingKind::Automatic ? "'2'" : "'2.0'";  // a*x at a = 2, x = 1
-            CHECK(what == "test.model:5: the zero-order values do not solve this equation (its order-0 value is " + value + ", not 0)");
+            CHECK(what == "test.model:5: the zero-order values do not solve this equation (its order-0 value is " +
+                              value + ", not 0)");
         }
     }
     // A floating ring's check is not fooled by rounding: a model whose
     // coefficients are not representable in binary passes to order 40.
-    const auto ok = load("model ok\nsmall eta\nparameter a > 0\nunknown x = 1/a\nequation x' + (a + eta*cos(tau))*x - 1 - eta*sin(tau)*x^2\n");
+    const auto ok = load(
+        "model ok\nsmall eta\nparameter a > 0\nunknown x = 1/a\nequation x' + (a + eta*cos(tau))*x - 1 - "
+        "eta*sin(tau)*x^2\n");
     CHECK_NOTHROW(run(ok, 40, "a=3/7", RingKind::Double));
 }
 

@@ -66,8 +66,14 @@ void mapping() {
             const PhysicalParams p = robot_at(r, 2 * M_PI * f);
             const NormalizedParams n = normalize(p);
             const PhysicalParams b = denormalize(n, forcing_r0(p), p.M, p.L, p.g);
-            for (auto [x, y] : {std::pair{b.M, p.M}, {b.L, p.L}, {b.g, p.g}, {b.alpha, p.alpha}, {b.k, p.k}, {b.mu, p.mu},
-                                {b.Omega, p.Omega}, {b.m_e_e, p.m_e_e}})
+            for (auto [x, y] : {std::pair{b.M, p.M},
+                                {b.L, p.L},
+                                {b.g, p.g},
+                                {b.alpha, p.alpha},
+                                {b.k, p.k},
+                                {b.mu, p.mu},
+                                {b.Omega, p.Omega},
+                                {b.m_e_e, p.m_e_e}})
                 worst = std::max(worst, rel(x, y));
             worst = std::max(worst, rel(n.xi, n.lambda * n.omega * n.omega));  // xi = lambda omega^2 identically
         }
@@ -86,7 +92,8 @@ void mapping() {
 double slope(double e1, double e2, double s1, double s2) { return std::log(e1 / e2) / std::log(s1 / s2); }
 
 void speed(const std::string& name) {
-    std::printf("%s: series vbar through r0^K vs integrated dimensional model, both sides of the reversal\n", name.c_str());
+    std::printf("%s: series vbar through r0^K vs integrated dimensional model, both sides of the reversal\n",
+                name.c_str());
     const Robot base = load(name);
     const auto model = forced_model();
     const std::vector<double> scales = {0.5, 0.25, 0.125};
@@ -103,8 +110,9 @@ void speed(const std::string& name) {
                 next_term[i] = std::abs(ser.vbar(K + 2) - ser.vbar(K)) / ser.velocity_scale;
             }
             if (s == scales.front())
-                std::printf("    omega=%.2f s=%.3g: f=%.5g Hz, vbar_sim=%.6e m/s, series %.6e / %.6e / %.6e (K=2/4/6)\n", omega, s,
-                            sc.Omega / (2 * M_PI), v, ser.vbar(2), ser.vbar(4), ser.vbar(6));
+                std::printf(
+                    "    omega=%.2f s=%.3g: f=%.5g Hz, vbar_sim=%.6e m/s, series %.6e / %.6e / %.6e (K=2/4/6)\n", omega,
+                    s, sc.Omega / (2 * M_PI), v, ser.vbar(2), ser.vbar(4), ser.vbar(6));
         }
         for (int i = 0; i < 3; ++i) {
             const int K = 2 * i + 2;
@@ -120,21 +128,26 @@ void speed(const std::string& name) {
                 lo = std::min(lo, p);
             }
             if (used == 0) {
-                std::printf("    omega=%.2f, K=%d: error %.3g at the integration floor, no order observed\n", omega, K, err[i].back());
+                std::printf("    omega=%.2f, K=%d: error %.3g at the integration floor, no order observed\n", omega, K,
+                            err[i].back());
                 continue;
             }
-            check(lo >= K + 2 - 0.3, "omega=" + num(omega) + ", K=" + std::to_string(K) + ": error in w " + num(err[i].back()) +
-                                         " at s=1/8, observed orders " + orders + " >= " + std::to_string(K + 2) + " - 0.3");
+            check(lo >= K + 2 - 0.3, "omega=" + num(omega) + ", K=" + std::to_string(K) + ": error in w " +
+                                         num(err[i].back()) + " at s=1/8, observed orders " + orders +
+                                         " >= " + std::to_string(K + 2) + " - 0.3");
             // At the smallest amplitude the error is the first omitted term, within a factor 2.
-            if (err[i].back() >= 1e-14) check(err[i].back() <= 2 * next_term[i],
-                  "omega=" + num(omega) + ", K=" + std::to_string(K) + ": |vbar_sim - vbar_K| <= 2 |vbar_(K+2) - vbar_K| at s=1/8 (" +
-                      num(err[i].back()) + " <= 2*" + num(next_term[i]) + ")");
+            if (err[i].back() >= 1e-14)
+                check(err[i].back() <= 2 * next_term[i],
+                      "omega=" + num(omega) + ", K=" + std::to_string(K) +
+                          ": |vbar_sim - vbar_K| <= 2 |vbar_(K+2) - vbar_K| at s=1/8 (" + num(err[i].back()) +
+                          " <= 2*" + num(next_term[i]) + ")");
         }
     }
 }
 
 void physical_robot_agreement() {
-    std::printf("toothbrush robot as specified (r0 = 0.154, eps = 0.0019): series vs simulation at 40, 60, 80, 100 Hz\n");
+    std::printf(
+        "toothbrush robot as specified (r0 = 0.154, eps = 0.0019): series vs simulation at 40, 60, 80, 100 Hz\n");
     const Robot r = load("toothbrush");
     const auto model = forced_model();
     // The side of the reversal from the series' own Omega_inv, not a number
@@ -146,14 +159,16 @@ void physical_robot_agreement() {
         const SeriesAtPoint ser = series_at(model, r, W, 6);
         const double v = simulate(r, W).vbar;
         const double e4 = std::abs(v - ser.vbar(4)), bound = 2 * std::abs(ser.vbar(6) - ser.vbar(4));
-        check(e4 <= bound && (v > 0) == (f < f_inv), "f=" + num(f) + " Hz: vbar_sim=" + num(v) + " m/s, |vbar_sim - vbar_4| = " +
-                                                         num(e4) + " <= 2 |vbar_6 - vbar_4| = " + num(bound) +
-                                                         ", sign as predicted by the side of the reversal");
+        check(e4 <= bound && (v > 0) == (f < f_inv),
+              "f=" + num(f) + " Hz: vbar_sim=" + num(v) + " m/s, |vbar_sim - vbar_4| = " + num(e4) +
+                  " <= 2 |vbar_6 - vbar_4| = " + num(bound) + ", sign as predicted by the side of the reversal");
     }
 }
 
 void reversal(const std::string& name) {
-    std::printf("%s: simulated sign change of vbar (TOMS 748) vs Omega_inv = Omega_0 (1 + r0^2 delta_2 + r0^4 delta_4)\n", name.c_str());
+    std::printf(
+        "%s: simulated sign change of vbar (TOMS 748) vs Omega_inv = Omega_0 (1 + r0^2 delta_2 + r0^4 delta_4)\n",
+        name.c_str());
     const Robot base = load(name);
     const ReversalPrediction pr = predict_reversal(forced_model(), base);  // delta_p are the same along the family
     const double d2 = pr.delta2, t = std::tan(base.alpha);
@@ -168,16 +183,21 @@ void reversal(const std::string& name) {
         const double root = simulated_reversal(r, W0 * (w4 - 0.05), W0 * (w4 + 0.05)) / W0;
         e2.push_back(std::abs(root - w2));
         e4.push_back(std::abs(root - w4));
-        std::printf("    s=%.3g: omega root %.12f, 1+r0^2 d2 %.12f, +r0^4 d4 %.12f (Omega_inv %.8g Hz simulated, %.8g Hz series)\n", s,
-                    root, w2, w4, root * W0 / (2 * M_PI), w4 * W0 / (2 * M_PI));
+        std::printf(
+            "    s=%.3g: omega root %.12f, 1+r0^2 d2 %.12f, +r0^4 d4 %.12f (Omega_inv %.8g Hz simulated, %.8g Hz "
+            "series)\n",
+            s, root, w2, w4, root * W0 / (2 * M_PI), w4 * W0 / (2 * M_PI));
         if (s == 1.0)
             check(e4.back() <= std::abs(std::pow(q, 4) * pr.delta4) + std::abs(q * q * pr.delta2) * 0.1,
                   "s=1: |omega_sim - omega_4| = " + num(e4.back()) + " <= |r0^4 delta_4| + 0.1 |r0^2 delta_2|");
     }
     const double p2 = slope(e2[1], e2[2], 0.5, 0.25), p4 = slope(e4[1], e4[2], 0.5, 0.25);
-    check(p2 >= 4 - 0.3, "error with delta_2 alone: " + num(e2[2]) + " at s=1/4, observed order " + num(p2) + " >= 4 - 0.3");
-    check(p4 >= 6 - 0.3, "error with delta_2, delta_4: " + num(e4[2]) + " at s=1/4, observed order " + num(p4) + " >= 6 - 0.3");
-    check(e4[2] < 0.01 * std::abs(pr.r0 * pr.r0 / 16 * pr.delta2), "at s=1/4 the error is < 1% of the correction r0^2 delta_2");
+    check(p2 >= 4 - 0.3,
+          "error with delta_2 alone: " + num(e2[2]) + " at s=1/4, observed order " + num(p2) + " >= 4 - 0.3");
+    check(p4 >= 6 - 0.3,
+          "error with delta_2, delta_4: " + num(e4[2]) + " at s=1/4, observed order " + num(p4) + " >= 6 - 0.3");
+    check(e4[2] < 0.01 * std::abs(pr.r0 * pr.r0 / 16 * pr.delta2),
+          "at s=1/4 the error is < 1% of the correction r0^2 delta_2");
 }
 
 }  // namespace

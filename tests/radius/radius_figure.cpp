@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
         }
         std::fprintf(out, "%.3f %.12e", eta, exact);
         for (int K : {20, 40, 80}) std::fprintf(out, " %.12e", static_cast<double>(mean.partial_sum(eta, K / 2)));
-        for (int M : {5, 10, 20}) std::fprintf(out, " %.12e", static_cast<double>(resum::pade(mean.b, M, M)(eta * eta)));
+        for (int M : {5, 10, 20})
+            std::fprintf(out, " %.12e", static_cast<double>(resum::pade(mean.b, M, M)(eta * eta)));
         std::fprintf(out, " %.6f\n", min_n);
         r0 *= eta > 0 ? (eta + step) / eta : 1;  // r0 ~ rho eta: the next guess
     }

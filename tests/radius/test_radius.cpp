@@ -40,7 +40,8 @@ std::string num(double v, const char* f = "%.6g") {
 }
 
 std::shared_ptr<const Model> model(const std::string& name) {
-    return std::make_shared<const Model>(Model::from_file(std::string(BRISTLEBOT_DERIVATIONS_DIR) + "/" + name + ".model"));
+    return std::make_shared<const Model>(
+        Model::from_file(std::string(BRISTLEBOT_DERIVATIONS_DIR) + "/" + name + ".model"));
 }
 
 Derivation derive_at(const std::shared_ptr<const Model>& m, const std::string& at, int K, unsigned digits) {
@@ -59,8 +60,8 @@ void known_radius() {
         for (const auto& s : r.series)
             for (const resum::RadiusEstimate* e : {&s.root, &s.ratio, &s.pade})
                 verify(e->ok && std::fabs(e->radius / a - 1) < 0.02,
-                       std::string(at) + ": " + e->method + " radius of " + s.name + " = " + num(e->radius) + " (exact " + num(a) +
-                           ", within 2%)");
+                       std::string(at) + ": " + e->method + " radius of " + s.name + " = " + num(e->radius) +
+                           " (exact " + num(a) + ", within 2%)");
     }
 }
 
@@ -95,9 +96,9 @@ void bristle_bot() {
     const Derivation d = derive_at(m, "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", K, 0);
     const resum::RadiusReport r = resum::analyse_radius(d);
     const resum::RadiusEstimate& est = r.series.at(0).best();
-    verify(est.ok && est.radius > 0.5 && est.radius < 1.0,
-           "radius of mean(w) = " + num(est.radius) + " +- " + num(est.error, "%.1e") + " (" + est.method +
-               "), inside the physical bound eta < 1");
+    verify(est.ok && est.radius > 0.5 && est.radius < 1.0, "radius of mean(w) = " + num(est.radius) + " +- " +
+                                                               num(est.error, "%.1e") + " (" + est.method +
+                                                               "), inside the physical bound eta < 1");
     const resum::CoefficientSequence mean = resum::mean_sequence(d);
 
     const double inner = 0.5 * est.radius;
@@ -118,8 +119,9 @@ void bristle_bot() {
     for (int M : {6, 10}) {  // [M/M] in eta^2 uses the coefficients through eta^(4M)
         const double trunc = std::fabs(static_cast<double>(mean.partial_sum(outer, 2 * M)) - exact_outer);
         const double pade = std::fabs(static_cast<double>(resum::pade(mean.b, M, M)(outer * outer)) - exact_outer);
-        verify(pade <= trunc, "at eta = 0.9 R = " + num(outer) + ", order " + std::to_string(4 * M) + ": Pade [" + std::to_string(M) + "/" +
-                                  std::to_string(M) + "] error " + num(pade, "%.2e") + " <= truncated series error " + num(trunc, "%.2e"));
+        verify(pade <= trunc, "at eta = 0.9 R = " + num(outer) + ", order " + std::to_string(4 * M) + ": Pade [" +
+                                  std::to_string(M) + "/" + std::to_string(M) + "] error " + num(pade, "%.2e") +
+                                  " <= truncated series error " + num(trunc, "%.2e"));
     }
 }
 

@@ -37,8 +37,8 @@ std::string gunzip(const std::string& path) {
 }
 
 // Number of leaves that differ in value; `where` names the first.
-void compare(const json& now, const json& golden, const std::string& path, GiNaC::parser& reader, std::size_t& differences,
-             std::string& where) {
+void compare(const json& now, const json& golden, const std::string& path, GiNaC::parser& reader,
+             std::size_t& differences, std::string& where) {
     auto differ = [&] {
         if (differences++ == 0) where = path;
     };

@@ -33,7 +33,8 @@ inline std::string fmt(const char* name, double v) { return std::string(name) + 
 // |got - want| <= tol, reported with both values.
 inline bool near(double got, double want, double tol, const std::string& what) {
     const double err = std::abs(got - want);
-    return check(err <= tol, what, fmt("got", got) + ", " + fmt("want", want) + ", " + fmt("err", err) + ", " + fmt("tol", tol));
+    return check(err <= tol, what,
+                 fmt("got", got) + ", " + fmt("want", want) + ", " + fmt("err", err) + ", " + fmt("tol", tol));
 }
 inline bool less(double got, double bound, const std::string& what) {
     return check(got < bound, what, fmt("value", got) + " < " + fmt("bound", bound));

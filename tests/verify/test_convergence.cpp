@@ -39,7 +39,8 @@ void run(const int K, const bool reversal) {
     const double need = K + 1 - 0.3;
     for (std::size_t i = 1; i < r.ngiven.size(); ++i) {
         const auto& x = r.ngiven[i];
-        const std::string range = " (eta " + f(r.ngiven[i - 1].eta) + " -> " + f(x.eta) + ", K=" + std::to_string(K) + ")";
+        const std::string range =
+            " (eta " + f(r.ngiven[i - 1].eta) + " -> " + f(x.eta) + ", K=" + std::to_string(K) + ")";
         check(x.order_theta >= need, "n-given max|theta - theta_K| observed order >= K+1-0.3" + range,
               "observed " + f(x.order_theta) + ", predicted " + std::to_string(K + 1) + " (parity: may be K+2)");
         check(x.order_w >= need, "n-given max|w - w_K| observed order >= K+1-0.3" + range,
@@ -47,30 +48,36 @@ void run(const int K, const bool reversal) {
     }
     for (std::size_t i = 1; i < r.forced.size(); ++i) {
         const auto& x = r.forced[i];
-        const std::string range = " (eta " + f(r.forced[i - 1].eta) + " -> " + f(x.eta) + ", K=" + std::to_string(K) + ")";
+        const std::string range =
+            " (eta " + f(r.forced[i - 1].eta) + " -> " + f(x.eta) + ", K=" + std::to_string(K) + ")";
         check(x.order >= need, "forced |mean(w) - sum eta^j mean(w_j)| observed order >= K+1-0.3" + range,
               "observed " + f(x.order) + ", predicted " + f(r.forced_predicted));
     }
     for (const auto& x : r.ngiven) {
-        check(x.floquet < 1, "n-given Floquet multipliers inside the unit circle, eta=" + f(x.eta), "max |mu| = " + f(x.floquet));
+        check(x.floquet < 1, "n-given Floquet multipliers inside the unit circle, eta=" + f(x.eta),
+              "max |mu| = " + f(x.floquet));
         check(x.residual < 1e-12, "n-given shooting residual, eta=" + f(x.eta), "residual " + f(x.residual));
     }
     for (const auto& x : r.forced) {
-        check(x.floquet < 1, "forced Floquet multipliers inside the unit circle, eta=" + f(x.eta), "max |mu| = " + f(x.floquet));
+        check(x.floquet < 1, "forced Floquet multipliers inside the unit circle, eta=" + f(x.eta),
+              "max |mu| = " + f(x.floquet));
         check(x.residual < 1e-12, "forced shooting residual, eta=" + f(x.eta), "residual " + f(x.residual));
     }
     const double small_ng = std::min(r.ngiven.back().err_theta, r.ngiven.back().err_w);
-    check(r.ngiven_tolerance_check / 100 < 1e-2 * small_ng, "n-given integration error 100x below the smallest series error",
-          "error estimate |tol - 100 tol|/100 = " + f(r.ngiven_tolerance_check / 100) + ", smallest error " + f(small_ng));
+    check(r.ngiven_tolerance_check / 100 < 1e-2 * small_ng,
+          "n-given integration error 100x below the smallest series error",
+          "error estimate |tol - 100 tol|/100 = " + f(r.ngiven_tolerance_check / 100) + ", smallest error " +
+              f(small_ng));
     check(r.forced_tolerance_check / 100 < 1e-2 * r.forced.back().err,
           "forced integration error 100x below the smallest series error",
-          "error estimate |tol - 100 tol|/100 = " + f(r.forced_tolerance_check / 100) + ", smallest error " + f(r.forced.back().err));
+          "error estimate |tol - 100 tol|/100 = " + f(r.forced_tolerance_check / 100) + ", smallest error " +
+              f(r.forced.back().err));
     if (reversal) {
         for (std::size_t i = 1; i < r.reversal.size(); ++i) {
             const auto& x = r.reversal[i];
             check(x.order >= r.reversal_predicted - 0.3,
-                  "reversal |omega_root - sum eta^p delta_p| observed order >= " + f(r.reversal_predicted) + "-0.3 (eta " +
-                      f(r.reversal[i - 1].eta) + " -> " + f(x.eta) + ")",
+                  "reversal |omega_root - sum eta^p delta_p| observed order >= " + f(r.reversal_predicted) +
+                      "-0.3 (eta " + f(r.reversal[i - 1].eta) + " -> " + f(x.eta) + ")",
                   "observed " + f(x.order));
         }
         for (const auto& x : r.reversal) {

@@ -91,7 +91,9 @@ double min_on_grid(const TrigPoly& p, int samples = 4096) {
 
 const GiNaC::realsymbol& symbol(const Model& m, const std::string& name) {
     const GiNaC::realsymbol* s = m.parameter_symbol(name);
-    if (!s) throw UsageError("model '" + m.name() + "' has no parameter '" + name + "' (verify needs the bristle-bot model)");
+    if (!s)
+        throw UsageError("model '" + m.name() + "' has no parameter '" + name +
+                         "' (verify needs the bristle-bot model)");
     return *s;
 }
 
@@ -167,10 +169,12 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             const double eta = opt.etas[i];
             const TrigPoly n = truncate(n_s, eta, K), th = truncate(theta_s, eta, K), w = truncate(w_s, eta, K);
             const NormalizedParams p{rep.xi, rep.lambda, rep.omega, alpha, rep.c * eta * eta};
-            const NGivenSystem sys = in_context("n-given system at eta=" + short_number(eta) + " (tuned n through eta^" + std::to_string(K) + ")",
-                                                [&] { return NGivenSystem(p, n); });
-            const auto o = in_context("n-given system at eta=" + short_number(eta),
-                                      [&] { return find_periodic_orbit(sys, {th(0.0), w(0.0)}, opt.shooting); });
+            const NGivenSystem sys = in_context(
+                "n-given system at eta=" + short_number(eta) + " (tuned n through eta^" + std::to_string(K) + ")",
+                [&] { return NGivenSystem(p, n); });
+            const auto o = in_context("n-given system at eta=" + short_number(eta), [&] {
+                return find_periodic_orbit(sys, {th(0.0), w(0.0)}, opt.shooting);
+            });
             NGivenRow row;
             row.eta = eta;
             for (std::size_t k = 0; k < o.samples.size(); ++k) {
@@ -186,7 +190,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 row.order_theta = observed_order(prev.err_theta, row.err_theta, prev.eta, eta);
                 row.order_w = observed_order(prev.err_w, row.err_w, prev.eta, eta);
                 const std::string range = eta_range("eta", prev.eta, eta);
-                rep.judge_slope("n-given theta", prev.err_theta, row.err_theta, row.order_theta, need, range, round_off);
+                rep.judge_slope("n-given theta", prev.err_theta, row.err_theta, row.order_theta, need, range,
+                                round_off);
                 rep.judge_slope("n-given w", prev.err_w, row.err_w, row.order_w, need, range, round_off);
             }
             rep.judge_floquet("n-given orbit at eta=" + short_number(eta), row.floquet);
@@ -213,9 +218,10 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             const TrigPoly f = truncate(f_s, eta, K), th = truncate(theta_s, eta, K), w = truncate(w_s, eta, K);
             const double A = f.a.size() > 1 ? f.a[1] : 0.0, B = f.b.size() > 1 ? f.b[1] : 0.0;
             const double tau0 = -std::atan2(A, B);
-            const auto o = in_context("forced system at eta=" + short_number(eta) + ", r0=" + short_number(row.r0, 10), [&] {
-                return find_periodic_orbit(sys, {th(tau0), th.derivative(tau0), w(tau0)}, opt.shooting);
-            });
+            const auto o =
+                in_context("forced system at eta=" + short_number(eta) + ", r0=" + short_number(row.r0, 10), [&] {
+                    return find_periodic_orbit(sys, {th(tau0), th.derivative(tau0), w(tau0)}, opt.shooting);
+                });
             row.mean_measured = o.mean[2];
             row.mean_series = power_sum(mean_w, eta, K);
             row.err = std::abs(row.mean_measured - row.mean_series);
@@ -225,7 +231,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
             if (i > 0) {
                 const auto& prev = rep.forced.back();
                 row.order = observed_order(prev.err, row.err, prev.eta, eta);
-                rep.judge_slope("forced mean(w)", prev.err, row.err, row.order, need, eta_range("eta", prev.eta, eta), round_off);
+                rep.judge_slope("forced mean(w)", prev.err, row.err, row.order, need, eta_range("eta", prev.eta, eta),
+                                round_off);
             }
             rep.judge_floquet("forced orbit at eta=" + short_number(eta), row.floquet);
             rep.forced.push_back(row);
@@ -285,11 +292,13 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 const NumericSeries ns = n_at(omega);
                 const TrigPoly n = truncate(ns, eta, ropt.order);
                 const NormalizedParams p{lam * omega * omega, lam, omega, alpha_r, cc * eta * eta};
-                const std::string where = "reversal search at eta=" + short_number(eta) + ", omega=" + short_number(omega, 12);
+                const std::string where =
+                    "reversal search at eta=" + short_number(eta) + ", omega=" + short_number(omega, 12);
                 const NGivenSystem sys = in_context(where, [&] { return NGivenSystem(p, n); });
                 const auto o = in_context(where, [&] { return find_periodic_orbit(sys, {1.0, 0.0}, opt.shooting); });
                 last_floquet = o.spectral_radius();
-                rep.judge_floquet("reversal orbit at eta=" + short_number(eta) + ", omega=" + short_number(omega, 10), last_floquet);
+                rep.judge_floquet("reversal orbit at eta=" + short_number(eta) + ", omega=" + short_number(omega, 10),
+                                  last_floquet);
                 return o.mean[1];
             };
             row.omega_series = power_sum(rep.delta, eta, int(rep.delta.size()) - 1);
@@ -303,8 +312,8 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 fhi = mean_w_at(hi);
                 bracketed = (flo <= 0) != (fhi <= 0);
                 if (!bracketed && lo <= 0.5 && hi >= 2.0)
-                    throw NumericFailure("mean(w) does not change sign for omega in [0.5, 2] at eta=" + short_number(eta) + " (" +
-                                         spec.str() + ")");
+                    throw NumericFailure("mean(w) does not change sign for omega in [0.5, 2] at eta=" +
+                                         short_number(eta) + " (" + spec.str() + ")");
             }
             std::uintmax_t iters = 100;
             const auto root = boost::math::tools::toms748_solve(
@@ -322,8 +331,9 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                                 eta_range("eta", prev.eta, eta), round_off);
             }
             if (eta <= 0.05 && !(row.err < 0.1 * row.leading_correction))
-                rep.failures.push_back("reversal omega at eta=" + short_number(eta) + ": error " + short_number(row.err) +
-                                       " not far below the leading correction " + short_number(row.leading_correction));
+                rep.failures.push_back("reversal omega at eta=" + short_number(eta) + ": error " +
+                                       short_number(row.err) + " not far below the leading correction " +
+                                       short_number(row.leading_correction));
             rep.reversal.push_back(row);
         }
     }
@@ -335,14 +345,16 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     if (opt.tolerance_check && !rep.ngiven.empty()) {
         const double smallest = std::min(rep.ngiven.back().err_theta, rep.ngiven.back().err_w);
         if (!(rep.ngiven_tolerance_check < smallest))
-            rep.failures.push_back("n-given: integration error estimate " + short_number(rep.ngiven_tolerance_check / 100) +
-                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
+            rep.failures.push_back(
+                "n-given: integration error estimate " + short_number(rep.ngiven_tolerance_check / 100) +
+                " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
     }
     if (opt.tolerance_check && !rep.forced.empty()) {
         const double smallest = rep.forced.back().err;
         if (!(rep.forced_tolerance_check < smallest))
-            rep.failures.push_back("forced: integration error estimate " + short_number(rep.forced_tolerance_check / 100) +
-                                   " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
+            rep.failures.push_back(
+                "forced: integration error estimate " + short_number(rep.forced_tolerance_check / 100) +
+                " (|tol - 100 tol| / 100) not 100x below the smallest series error " + short_number(smallest));
     }
     return rep;
 }
@@ -361,9 +373,14 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["tolerance_vs_100x_difference"] = r.ngiven_tolerance_check;
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.ngiven)
-            s["rows"].push_back({{"eta", x.eta}, {"err_theta", x.err_theta}, {"err_w", x.err_w},
-                                 {"order_theta", json_number(x.order_theta)}, {"order_w", json_number(x.order_w)},
-                                 {"max_floquet", x.floquet}, {"residual", x.residual}, {"min_n", x.min_n}});
+            s["rows"].push_back({{"eta", x.eta},
+                                 {"err_theta", x.err_theta},
+                                 {"err_w", x.err_w},
+                                 {"order_theta", json_number(x.order_theta)},
+                                 {"order_w", json_number(x.order_w)},
+                                 {"max_floquet", x.floquet},
+                                 {"residual", x.residual},
+                                 {"min_n", x.min_n}});
     }
     if (!r.forced.empty()) {
         auto& s = j["forced"];
@@ -371,8 +388,13 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["tolerance_vs_100x_difference"] = r.forced_tolerance_check;
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.forced)
-            s["rows"].push_back({{"eta", x.eta}, {"r0", x.r0}, {"mean_w", x.mean_measured}, {"mean_w_series", x.mean_series},
-                                 {"err", x.err}, {"order", json_number(x.order)}, {"max_floquet", x.floquet},
+            s["rows"].push_back({{"eta", x.eta},
+                                 {"r0", x.r0},
+                                 {"mean_w", x.mean_measured},
+                                 {"mean_w_series", x.mean_series},
+                                 {"err", x.err},
+                                 {"order", json_number(x.order)},
+                                 {"max_floquet", x.floquet},
                                  {"residual", x.residual}});
     }
     if (!r.reversal.empty()) {
@@ -382,8 +404,12 @@ nlohmann::ordered_json to_json(const ConvergenceReport& r) {
         s["predicted_order"] = int(r.reversal_predicted);
         s["rows"] = nlohmann::ordered_json::array();
         for (const auto& x : r.reversal)
-            s["rows"].push_back({{"eta", x.eta}, {"omega_numeric", x.omega_numeric}, {"omega_series", x.omega_series},
-                                 {"err", x.err}, {"order", json_number(x.order)}, {"leading_correction", x.leading_correction},
+            s["rows"].push_back({{"eta", x.eta},
+                                 {"omega_numeric", x.omega_numeric},
+                                 {"omega_series", x.omega_series},
+                                 {"err", x.err},
+                                 {"order", json_number(x.order)},
+                                 {"leading_correction", x.leading_correction},
                                  {"max_floquet", x.floquet}});
     }
     add_verdict(j, r);
@@ -395,36 +421,39 @@ std::string format_tables(const ConvergenceReport& r) {
     char buf[512];
     auto ord = [](double v) { return std::isnan(v) ? std::string("     -") : short_number(v, 4); };
     os << "verify     order K = " << r.order << " at " << r.point << "\n";
-    std::snprintf(buf, sizeof buf, "           xi=%.10g lambda=%.10g omega=%.10g tan_alpha=%.10g c=%.10g, eps = c eta^2; "
-                                   "integration tol %.0e\n", r.xi, r.lambda, r.omega, r.tan_alpha, r.c, r.tolerance);
+    std::snprintf(buf, sizeof buf,
+                  "           xi=%.10g lambda=%.10g omega=%.10g tan_alpha=%.10g c=%.10g, eps = c eta^2; "
+                  "integration tol %.0e\n",
+                  r.xi, r.lambda, r.omega, r.tan_alpha, r.c, r.tolerance);
     os << buf;
     if (!r.ngiven.empty()) {
         os << "\nn-given system, n = tuned ansatz through eta^" << r.order << "; max over the orbit of |x - x_K|"
            << " (predicted order " << r.ngiven_predicted << ", pass if >= " << r.ngiven_predicted - 0.3 << ")\n";
-        std::snprintf(buf, sizeof buf, "%8s %12s %8s %12s %8s %10s %10s\n", "eta", "err theta", "order", "err w", "order",
-                      "|Floquet|", "min n");
+        std::snprintf(buf, sizeof buf, "%8s %12s %8s %12s %8s %10s %10s\n", "eta", "err theta", "order", "err w",
+                      "order", "|Floquet|", "min n");
         os << buf;
         for (const auto& x : r.ngiven) {
             std::snprintf(buf, sizeof buf, "%8g %12.4e %8s %12.4e %8s %10.6f %10.6f\n", x.eta, x.err_theta,
                           ord(x.order_theta).c_str(), x.err_w, ord(x.order_w).c_str(), x.floquet, x.min_n);
             os << buf;
         }
-        os << "  integration check at the smallest eta: |orbit(tol) - orbit(100 tol)| = " << short_number(r.ngiven_tolerance_check, 3)
-           << " (error of the tol run ~ 1/100 of it)\n";
+        os << "  integration check at the smallest eta: |orbit(tol) - orbit(100 tol)| = "
+           << short_number(r.ngiven_tolerance_check, 3) << " (error of the tol run ~ 1/100 of it)\n";
     }
     if (!r.forced.empty()) {
-        os << "\nforced system, f = omega^2 r0 sin tau, r0 = sum_{j<=K} r_j eta^j; |mean(w) - sum_{j<=K} eta^j mean(w_j)|"
+        os << "\nforced system, f = omega^2 r0 sin tau, r0 = sum_{j<=K} r_j eta^j; |mean(w) - sum_{j<=K} eta^j "
+              "mean(w_j)|"
            << " (predicted order " << r.forced_predicted << ", pass if >= " << r.order + 1 - 0.3 << ")\n";
         std::snprintf(buf, sizeof buf, "%8s %12s %18s %18s %12s %8s %10s\n", "eta", "r0", "mean(w)", "series", "error",
                       "order", "|Floquet|");
         os << buf;
         for (const auto& x : r.forced) {
-            std::snprintf(buf, sizeof buf, "%8g %12.8f %18.12e %18.12e %12.4e %8s %10.6f\n", x.eta, x.r0, x.mean_measured,
-                          x.mean_series, x.err, ord(x.order).c_str(), x.floquet);
+            std::snprintf(buf, sizeof buf, "%8g %12.8f %18.12e %18.12e %12.4e %8s %10.6f\n", x.eta, x.r0,
+                          x.mean_measured, x.mean_series, x.err, ord(x.order).c_str(), x.floquet);
             os << buf;
         }
-        os << "  integration check at the smallest eta: |mean(tol) - mean(100 tol)| = " << short_number(r.forced_tolerance_check, 3)
-           << " (error of the tol run ~ 1/100 of it)\n";
+        os << "  integration check at the smallest eta: |mean(tol) - mean(100 tol)| = "
+           << short_number(r.forced_tolerance_check, 3) << " (error of the tol run ~ 1/100 of it)\n";
     }
     if (!r.reversal.empty()) {
         os << "\nreversal, xi = lambda omega^2, n-given system with the tuned n through eta^" << r.reversal_order

@@ -45,7 +45,6 @@ struct ConvergenceOptions {
     // Re-solve the smallest-eta orbit of each system at 100x looser
     // tolerances; the difference bounds the integration error.
     bool tolerance_check = true;
-
 };
 
 // NaN marks "no value" (e.g. the observed order of the first eta).
@@ -55,7 +54,7 @@ struct NGivenRow {
     double order_theta = 0, order_w = 0;  // slope from the previous eta
     double floquet = 0;                   // max |Floquet multiplier|
     double residual = 0;
-    double min_n = 0;                     // min over the grid of n(tau)
+    double min_n = 0;  // min over the grid of n(tau)
 };
 
 struct ForcedRow {
@@ -91,7 +90,6 @@ struct ConvergenceReport : Verdict {
     int reversal_order = 0;  // series order used for the tuned n
     double reversal_predicted = 0;
     std::vector<double> delta;  // delta_p values used
-
 };
 
 // The paper's parameter point (xi = 2, lambda = 1/2 so omega = 2, tan alpha =

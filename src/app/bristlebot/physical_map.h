@@ -16,23 +16,23 @@ namespace bristlebot {
 
 // Normalized parameters; alpha in (0, pi/2), eps >= 0, the rest > 0.
 struct NormalizedParams {
-  double xi = 1.0;
-  double lambda = 1.0;
-  double omega = 1.0;
-  double alpha = 0.5;
-  double eps = 0.0;
+    double xi = 1.0;
+    double lambda = 1.0;
+    double omega = 1.0;
+    double alpha = 0.5;
+    double eps = 0.0;
 };
 
 // SI parameters of the dimensional model, eqs (one)-(three).
 struct PhysicalParams {
-  double M = 5e-3;      // body mass [kg]
-  double g = 9.81;      // gravity [m/s^2]
-  double L = 1e-2;      // leg length [m]
-  double alpha = 0.3;   // rest angle of the legs from the vertical [rad]
-  double k = 1.5e-3;    // rotational spring stiffness [N m / rad]
-  double mu = 1.0;      // viscous friction coefficient, friction = -mu N Xdot [s/m]
-  double Omega = 60.0;  // drive angular frequency [rad/s]
-  double m_e_e = 1e-6;  // eccentric mass times eccentricity [kg m]
+    double M = 5e-3;      // body mass [kg]
+    double g = 9.81;      // gravity [m/s^2]
+    double L = 1e-2;      // leg length [m]
+    double alpha = 0.3;   // rest angle of the legs from the vertical [rad]
+    double k = 1.5e-3;    // rotational spring stiffness [N m / rad]
+    double mu = 1.0;      // viscous friction coefficient, friction = -mu N Xdot [s/m]
+    double Omega = 60.0;  // drive angular frequency [rad/s]
+    double m_e_e = 1e-6;  // eccentric mass times eccentricity [kg m]
 };
 
 NormalizedParams normalize(const PhysicalParams& p);

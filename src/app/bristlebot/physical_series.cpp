@@ -40,7 +40,8 @@ GiNaC::numeric nearby_fraction(double v, double rel, const std::string& what) {
         if (std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) <= rel * x || r == a) break;
         r = 1.0 / (r - a);
     }
-    if (q1 == 0 || std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) > rel * x) return exact_decimal(v, what);
+    if (q1 == 0 || std::fabs(static_cast<double>(p1) / static_cast<double>(q1) - x) > rel * x)
+        return exact_decimal(v, what);
     const GiNaC::numeric f = GiNaC::numeric(static_cast<long>(p1)) / GiNaC::numeric(static_cast<long>(q1));
     return v < 0 ? -f : f;
 }
@@ -59,7 +60,8 @@ double min_over_period(const Derivation& d, const std::string& name, double s) {
     for (int i = 0; i < samples; ++i) {
         const double tau = 2 * M_PI * i / samples;
         double x = 0;
-        for (const auto& [k, cs] : h) x += (k == 0 ? cs.first : cs.first * std::cos(k * tau) + cs.second * std::sin(k * tau));
+        for (const auto& [k, cs] : h)
+            x += (k == 0 ? cs.first : cs.first * std::cos(k * tau) + cs.second * std::sin(k * tau));
         lo = std::min(lo, x);
     }
     return lo;
@@ -83,7 +85,8 @@ double tail_ratio(const Derivation& d, const std::string& name, double s) {
 
 double SeriesAtPoint::vbar(int K) const {
     double sum = 0;
-    for (int j = 0; j <= K && j < static_cast<int>(mean_w.size()); ++j) sum += std::pow(r0, j) * mean_w[static_cast<std::size_t>(j)];
+    for (int j = 0; j <= K && j < static_cast<int>(mean_w.size()); ++j)
+        sum += std::pow(r0, j) * mean_w[static_cast<std::size_t>(j)];
     return velocity_scale * sum;
 }
 
@@ -95,11 +98,14 @@ SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const 
     s.r0 = forcing_r0(p);
     s.c = s.normalized.eps / (s.r0 * s.r0);
     s.velocity_scale = s.normalized.eps * p.L * std::cos(p.alpha) * Omega;
-    for (const auto& [what, v] : {std::pair<const char*, double>{"lambda", s.normalized.lambda}, {"omega", s.normalized.omega},
-                                  {"c", s.c}, {"r0", s.r0}, {"tan(alpha)", std::tan(p.alpha)}})
+    for (const auto& [what, v] : {std::pair<const char*, double>{"lambda", s.normalized.lambda},
+                                  {"omega", s.normalized.omega},
+                                  {"c", s.c},
+                                  {"r0", s.r0},
+                                  {"tan(alpha)", std::tan(p.alpha)}})
         if (!std::isfinite(v) || !(v > 0))
-            throw NumericFailure("at f = " + decimal(Omega / (2 * M_PI)) + " Hz the normalized parameter " + what + " = " +
-                                 decimal(v) + " is not a finite positive number: check the robot's quantities");
+            throw NumericFailure("at f = " + decimal(Omega / (2 * M_PI)) + " Hz the normalized parameter " + what +
+                                 " = " + decimal(v) + " is not a finite positive number: check the robot's quantities");
     // Each double as the shortest decimal that reads back as it (exact_decimal).
     const ParameterPoint point = ParameterPoint::from_doubles(
         {{"lambda", s.normalized.lambda}, {"omega", s.normalized.omega}, {"tan_alpha", std::tan(p.alpha)}, {"c", s.c}},
@@ -124,11 +130,12 @@ void check_forced_model(const Model& m) {
     // (lambda, omega, tan_alpha, c). The tuned route (series in eta, with a
     // forcing output) runs too, but gives a different expansion at the same
     // numbers: refuse it rather than print its values as the robot's.
-    const bool forced = m.small().get_name() == "r0" && !m.forcing() && m.velocity() && m.function("n") && m.function("n")->unknown &&
-                        m.parameter_symbol("lambda") && m.parameter_symbol("omega") && m.parameter_symbol("c") &&
-                        m.parameter_symbol("tan_alpha");
+    const bool forced = m.small().get_name() == "r0" && !m.forcing() && m.velocity() && m.function("n") &&
+                        m.function("n")->unknown && m.parameter_symbol("lambda") && m.parameter_symbol("omega") &&
+                        m.parameter_symbol("c") && m.parameter_symbol("tan_alpha");
     if (!forced)
-        throw UsageError("model '" + m.name() + "' cannot be used by sweep: it needs the forced route (small parameter r0, " +
+        throw UsageError("model '" + m.name() +
+                         "' cannot be used by sweep: it needs the forced route (small parameter r0, " +
                          "f = omega^2 r0 sin(tau) given, n unknown), e.g. --model bristlebot_forced");
 }
 
@@ -141,11 +148,11 @@ ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_m
     // omega symbolic, lambda at omega = 1: exact (symbolic-in-omega) run; order 6 gives delta_2, delta_4.
     // Inputs within 1e-14 of the robot's values (far below the series' own
     // truncation error), as small fractions: see nearby_fraction.
-    const ParameterPoint point = ParameterPoint::from_values(
-        {{"lambda", nearby_fraction(robot_lambda_at_unit_omega(robot), 1e-14, "lambda")},
-         {"tan_alpha", nearby_fraction(std::tan(robot.alpha), 1e-14, "tan_alpha")},
-         {"c", nearby_fraction(c, 1e-14, "c")}},
-        *forced_model);
+    const ParameterPoint point =
+        ParameterPoint::from_values({{"lambda", nearby_fraction(robot_lambda_at_unit_omega(robot), 1e-14, "lambda")},
+                                     {"tan_alpha", nearby_fraction(std::tan(robot.alpha), 1e-14, "tan_alpha")},
+                                     {"c", nearby_fraction(c, 1e-14, "c")}},
+                                    *forced_model);
     DerivationOptions opt;
     opt.order = 6;
     const Derivation d = derive(forced_model, point, opt);
@@ -157,11 +164,12 @@ ReversalPrediction predict_reversal(const std::shared_ptr<const Model>& forced_m
     r.Omega_4 = r.Omega_leading * (1 + r2 * r.delta2 + r2 * r2 * r.delta4);
     // 1 + r0^2 delta_2 + r0^4 delta_4 <= 0 means the corrections are not small:
     // r0 is far outside the series' range and there is no reversal to predict.
-    for (const auto& [what, v] : {std::pair<const char*, double>{"leading", r.Omega_leading}, {"through r0^2", r.Omega_2},
+    for (const auto& [what, v] : {std::pair<const char*, double>{"leading", r.Omega_leading},
+                                  {"through r0^2", r.Omega_2},
                                   {"through r0^4", r.Omega_4}})
         if (!std::isfinite(v) || !(v > 0))
-            throw NumericFailure(std::string("the predicted reversal frequency (") + what + ") is " + decimal(v / (2 * M_PI)) +
-                                 " Hz, not a positive frequency: r0 = " + decimal(r.r0) +
+            throw NumericFailure(std::string("the predicted reversal frequency (") + what + ") is " +
+                                 decimal(v / (2 * M_PI)) + " Hz, not a positive frequency: r0 = " + decimal(r.r0) +
                                  " is too large for the series (lower m_e*e or stiffen the legs)");
     return r;
 }

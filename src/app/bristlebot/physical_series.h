@@ -28,13 +28,13 @@
 namespace bristlebot::physical {
 
 struct SeriesAtPoint {
-    double Omega = 0;                  // [rad/s]
-    NormalizedParams normalized;       // xi, lambda, omega, alpha, eps
-    double r0 = 0, c = 0;              // c = eps / r0^2
-    std::vector<double> mean_w;        // mean(w_j), j = 0..K (coefficient of r0^j at this c)
-    double eta_leading = 0;            // r0/rho_omega: the tuned route's amplitude at leading order
-    double min_n = 0;                  // min over tau of n_K(tau) = sum_{j<=K} r0^j n_j(tau)
-    double velocity_scale = 0;         // eps L cos(a) Omega [m/s]
+    double Omega = 0;             // [rad/s]
+    NormalizedParams normalized;  // xi, lambda, omega, alpha, eps
+    double r0 = 0, c = 0;         // c = eps / r0^2
+    std::vector<double> mean_w;   // mean(w_j), j = 0..K (coefficient of r0^j at this c)
+    double eta_leading = 0;       // r0/rho_omega: the tuned route's amplitude at leading order
+    double min_n = 0;             // min over tau of n_K(tau) = sum_{j<=K} r0^j n_j(tau)
+    double velocity_scale = 0;    // eps L cos(a) Omega [m/s]
     // |r0^K n_K| / |r0 n_1| (each the sum of its harmonics' amplitudes, K the
     // highest order with n_K != 0): >= 1 means the corrections grow, the
     // series is evaluated beyond its radius of convergence.
@@ -48,10 +48,10 @@ struct SeriesAtPoint {
 SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const Robot& robot, double Omega, int order);
 
 struct ReversalPrediction {
-    double Omega_leading = 0;   // sqrt(k/M)/(L cos a)  [rad/s]
-    double delta2 = 0, delta4 = 0;   // coefficients of r0^2, r0^4 in omega_inv (at c = eps/r0^2)
-    double Omega_2 = 0;         // Omega_leading (1 + r0^2 delta_2)
-    double Omega_4 = 0;         // Omega_leading (1 + r0^2 delta_2 + r0^4 delta_4)
+    double Omega_leading = 0;       // sqrt(k/M)/(L cos a)  [rad/s]
+    double delta2 = 0, delta4 = 0;  // coefficients of r0^2, r0^4 in omega_inv (at c = eps/r0^2)
+    double Omega_2 = 0;             // Omega_leading (1 + r0^2 delta_2)
+    double Omega_4 = 0;             // Omega_leading (1 + r0^2 delta_2 + r0^4 delta_4)
     double r0 = 0, eps = 0;
 };
 

@@ -36,8 +36,8 @@ void validate(const Robot& r) {
         const double v = r.*q.field;
         if (name == "alpha") continue;
         if (!std::isfinite(v) || !(v > 0))
-            throw UsageError("robot quantity " + name + " (" + q.meaning + ", " + q.unit + ") must be a positive number" +
-                             (v == 0 ? " (missing or zero)" : ""));
+            throw UsageError("robot quantity " + name + " (" + q.meaning + ", " + q.unit +
+                             ") must be a positive number" + (v == 0 ? " (missing or zero)" : ""));
     }
     if (!std::isfinite(r.alpha) || !(r.alpha > 0) || !(r.alpha < M_PI / 2))
         throw UsageError("robot quantity alpha (rest angle of the legs) must lie in (0, 90) degrees");
@@ -50,11 +50,12 @@ void validate(const Robot& r) {
             throw UsageError("robot quantity " + name + " = " + shortest(v) + " " + q.unit +
                              " is outside the range this program accepts (1e-12 .. 1e12 in SI units)");
     }
-    const std::pair<const char*, double> scales[] = {{"eps = M g L sin(alpha)/k", robot_eps(r)},
-                                                     {"r0 = m_e e k/(M^2 g L^2 cos^2 alpha)", robot_r0(r)},
-                                                     {"c = eps/r0^2", robot_eps(r) / (robot_r0(r) * robot_r0(r))},
-                                                     {"sqrt(k/M)/(L cos alpha)", unit_omega_frequency(r)},
-                                                     {"lambda = mu g L cos(alpha)/sqrt(k/M)", robot_lambda_at_unit_omega(r)}};
+    const std::pair<const char*, double> scales[] = {
+        {"eps = M g L sin(alpha)/k", robot_eps(r)},
+        {"r0 = m_e e k/(M^2 g L^2 cos^2 alpha)", robot_r0(r)},
+        {"c = eps/r0^2", robot_eps(r) / (robot_r0(r) * robot_r0(r))},
+        {"sqrt(k/M)/(L cos alpha)", unit_omega_frequency(r)},
+        {"lambda = mu g L cos(alpha)/sqrt(k/M)", robot_lambda_at_unit_omega(r)}};
     for (const auto& [what, v] : scales)
         if (!std::isfinite(v) || !(v > 0) || v > 1e100 || v < 1e-100)
             throw UsageError("the robot's scale " + std::string(what) + " = " + shortest(v) +

@@ -15,15 +15,15 @@ namespace bristlebot::physical {
 
 struct Robot {
     std::string name;
-    double M = 0;            // body mass [kg]
-    double L = 0;            // leg (bristle) length [m]
-    double alpha = 0;        // rest angle of the legs from the vertical [rad]
-    double k = 0;            // rotational stiffness of the legs [N m/rad]
-    double mu = 0;           // friction coefficient of T = -mu N Xdot [s/m]
-    double g = 9.81;         // gravity [m/s^2]
-    double m_e = 0;          // eccentric (unbalanced) mass of the motor [kg]
-    double e = 0;            // its eccentricity [m]
-    double body_length = 0;  // [m], for speeds in body lengths per second
+    double M = 0;                                // body mass [kg]
+    double L = 0;                                // leg (bristle) length [m]
+    double alpha = 0;                            // rest angle of the legs from the vertical [rad]
+    double k = 0;                                // rotational stiffness of the legs [N m/rad]
+    double mu = 0;                               // friction coefficient of T = -mu N Xdot [s/m]
+    double g = 9.81;                             // gravity [m/s^2]
+    double m_e = 0;                              // eccentric (unbalanced) mass of the motor [kg]
+    double e = 0;                                // its eccentricity [m]
+    double body_length = 0;                      // [m], for speeds in body lengths per second
     std::map<std::string, std::string> sources;  // quantity -> where the number comes from
 };
 

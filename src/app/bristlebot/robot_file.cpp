@@ -55,14 +55,15 @@ void read_quantity(Robot& r, const std::string& name, const nlohmann::json& entr
             if (!entry["unit"].is_string()) throw UsageError("robot quantity " + name + ": \"unit\" must be a string");
             unit = entry["unit"].get<std::string>();
         }
-        if (entry.contains("source") && entry["source"].is_string()) r.sources[name] = entry["source"].get<std::string>();
-        if (entry.contains("unit") && !entry["unit"].is_string()) throw UsageError("robot quantity " + name + ": \"unit\" must be a string");
+        if (entry.contains("source") && entry["source"].is_string())
+            r.sources[name] = entry["source"].get<std::string>();
+        if (entry.contains("unit") && !entry["unit"].is_string())
+            throw UsageError("robot quantity " + name + ": \"unit\" must be a string");
     } else {
         value = number(entry, name);
     }
     if (name == "alpha") {
-        if (unit != "deg" && unit != "rad")
-            throw UsageError("robot quantity alpha: give \"unit\": \"deg\" or \"rad\"");
+        if (unit != "deg" && unit != "rad") throw UsageError("robot quantity alpha: give \"unit\": \"deg\" or \"rad\"");
         r.alpha = unit == "deg" ? value * kDegree : value;
         return;
     }
@@ -116,7 +117,8 @@ void apply_overrides(Robot& robot, const std::string& spec) {
     std::string item;
     while (std::getline(in, item, ',')) {
         const auto eq = item.find('=');
-        if (eq == std::string::npos || eq == 0) throw UsageError("--set: expected NAME=VALUE (got '" + printable(item) + "')");
+        if (eq == std::string::npos || eq == 0)
+            throw UsageError("--set: expected NAME=VALUE (got '" + printable(item) + "')");
         std::string name = item.substr(0, eq);
         const std::string text = item.substr(eq + 1);
         char* end = nullptr;

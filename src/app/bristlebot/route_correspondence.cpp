@@ -36,8 +36,7 @@ RouteCorrespondence::RouteCorrespondence(const Derivation& tuned, const Derivati
     // ordering constant, which is a different number (c' = c/Q).
     for (const auto& p : mf.parameters())
         forced_to_tuned_[p.symbol] = p.name == ordering ? ex(c_forced_symbol_) : symbol_named(mt, p.name);
-    for (const auto& a : mf.angles())
-        forced_to_tuned_[a.tan_symbol] = symbol_named(mt, a.tan_symbol.get_name());
+    for (const auto& a : mf.angles()) forced_to_tuned_[a.tan_symbol] = symbol_named(mt, a.tan_symbol.get_name());
 
     const ex scale = mt.forcing_scale().subs(tuned.point.substitutions());
     PowerSeries A(K_ - 1), B(K_ - 1);  // A/eta, B/eta
@@ -59,14 +58,15 @@ PowerSeries RouteCorrespondence::in_eta(const std::vector<ex>& z, int k) const {
             throw std::domain_error("forced harmonic " + std::to_string(k) + " at order " + std::to_string(j) +
                                     " breaks the r0 -> -r0 parity: the correspondence would need sqrt(Q)");
         if (j == 0) {
-            if (zj.has(c_forced_symbol_)) throw std::domain_error("zero-order forced solution depends on the ordering constant");
+            if (zj.has(c_forced_symbol_))
+                throw std::domain_error("zero-order forced solution depends on the ordering constant");
             total[0] += zj;
             continue;
         }
         // eta^j Q^((j-k)/2) P^k Z_j(c/Q): the factor is known through eta^(K-1),
         // so after the shift by j >= 1 it is exact through eta^K.
-        const PowerSeries factor = Q_.pow((j - k) / 2) * P_.pow(k) *
-                                   evaluate_polynomial(zj, c_forced_symbol_, c_forced_);
+        const PowerSeries factor =
+            Q_.pow((j - k) / 2) * P_.pow(k) * evaluate_polynomial(zj, c_forced_symbol_, c_forced_);
         total = total + PowerSeries(factor.coefficients(), K_).shifted(j);
     }
     return total.normalized();

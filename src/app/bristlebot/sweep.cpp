@@ -19,7 +19,6 @@ namespace bristlebot::physical {
 
 namespace {
 
-
 std::string fmt(double v, int digits = 12) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.*g", digits, v);
@@ -57,16 +56,21 @@ void check_sweep_options(const SweepOptions& o) {
         throw UsageError("frequency range is empty or reversed: --to must be greater than --from");
     if (o.points < 2) throw UsageError("--points must be at least 2");
     if (o.points > kMaxSweepPoints)
-        throw UsageError("--points " + std::to_string(o.points) + " is too many (at most " + std::to_string(kMaxSweepPoints) + ")");
+        throw UsageError("--points " + std::to_string(o.points) + " is too many (at most " +
+                         std::to_string(kMaxSweepPoints) + ")");
     if (o.order < 2) throw UsageError("--order must be at least 2 (the mean speed starts at r0^2)");
 }
 
 const char* status_name(PointStatus s) {
     switch (s) {
-    case PointStatus::Ok: return "ok";
-    case PointStatus::NoContact: return "n_not_positive";
-    case PointStatus::Diverging: return "series_diverging";
-    case PointStatus::NoPeriodicOrbit: return "no_periodic_orbit";
+        case PointStatus::Ok:
+            return "ok";
+        case PointStatus::NoContact:
+            return "n_not_positive";
+        case PointStatus::Diverging:
+            return "series_diverging";
+        case PointStatus::NoPeriodicOrbit:
+            return "no_periodic_orbit";
     }
     return "?";
 }
@@ -92,7 +96,8 @@ SimulatedPoint simulate(const Robot& robot, double Omega) {
     p.vbar = orbit.mean[2];
     p.max_floquet = orbit.spectral_radius();
     p.min_n = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < orbit.samples.size(); ++i) p.min_n = std::min(p.min_n, sys.normal_force(orbit.samples[i], orbit.t[i]));
+    for (std::size_t i = 0; i < orbit.samples.size(); ++i)
+        p.min_n = std::min(p.min_n, sys.normal_force(orbit.samples[i], orbit.t[i]));
     return p;
 }
 
@@ -104,7 +109,8 @@ double simulated_reversal(const Robot& robot, double lo, double hi) {
     return 0.5 * (bracket.first + bracket.second);
 }
 
-SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot, const SweepOptions& options) {
+SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot,
+                      const SweepOptions& options) {
     check_sweep_options(options);
     check_forced_model(*forced_model);
     validate(robot);
@@ -115,7 +121,8 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
     const auto n = static_cast<std::size_t>(options.points);
     result.rows.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-        result.rows[i].f_hz = options.from_hz + (options.to_hz - options.from_hz) * static_cast<double>(i) / static_cast<double>(n - 1);
+        result.rows[i].f_hz =
+            options.from_hz + (options.to_hz - options.from_hz) * static_cast<double>(i) / static_cast<double>(n - 1);
 
     // Workers: simulations, by index.
     std::atomic<std::size_t> next{0}, done{0};
@@ -175,11 +182,13 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
     if (!any_valid) no_valid_point(result);
     if (options.simulate) {
         for (std::size_t i = 0; i + 1 < n; ++i) {
-            if (result.rows[i].sim_status != PointStatus::Ok || result.rows[i + 1].sim_status != PointStatus::Ok) continue;
+            if (result.rows[i].sim_status != PointStatus::Ok || result.rows[i + 1].sim_status != PointStatus::Ok)
+                continue;
             const double a = result.rows[i].sim.vbar, b = result.rows[i + 1].sim.vbar;
             if ((a < 0) != (b < 0))
                 result.simulated_reversal_hz.push_back(
-                    simulated_reversal(robot, 2 * M_PI * result.rows[i].f_hz, 2 * M_PI * result.rows[i + 1].f_hz) / (2 * M_PI));
+                    simulated_reversal(robot, 2 * M_PI * result.rows[i].f_hz, 2 * M_PI * result.rows[i + 1].f_hz) /
+                    (2 * M_PI));
         }
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -192,7 +201,8 @@ std::vector<std::string> sweep_csv_columns(const SweepResult& r) {
     const int top = r.options.order - r.options.order % 2;
     c.push_back("vbar_order" + std::to_string(top) + "_body_lengths_per_s");
     if (r.options.simulate)
-        for (const char* s : {"vbar_sim_m_per_s", "vbar_sim_body_lengths_per_s", "sim_max_floquet", "sim_min_n"}) c.push_back(s);
+        for (const char* s : {"vbar_sim_m_per_s", "vbar_sim_body_lengths_per_s", "sim_max_floquet", "sim_min_n"})
+            c.push_back(s);
     c.push_back("status");
     if (r.options.simulate) c.push_back("sim_status");
     return c;
@@ -206,8 +216,8 @@ std::string sweep_csv(const SweepResult& r) {
     const int top = r.options.order - r.options.order % 2;
     for (const SweepRow& row : r.rows) {
         const SeriesAtPoint& s = row.series;
-        os << fmt(row.f_hz) << "," << fmt(s.Omega) << "," << fmt(s.normalized.omega) << "," << fmt(s.normalized.xi) << ","
-           << fmt(s.normalized.lambda) << "," << fmt(s.eta_leading) << "," << fmt(s.min_n);
+        os << fmt(row.f_hz) << "," << fmt(s.Omega) << "," << fmt(s.normalized.omega) << "," << fmt(s.normalized.xi)
+           << "," << fmt(s.normalized.lambda) << "," << fmt(s.eta_leading) << "," << fmt(s.min_n);
         // Outside the regime: the coordinates and min n stay (they say why),
         // the speeds are empty fields, not numbers that mean nothing.
         const bool series_ok = row.status == PointStatus::Ok, sim_ok = row.sim_status == PointStatus::Ok;
@@ -215,8 +225,8 @@ std::string sweep_csv(const SweepResult& r) {
         os << "," << (series_ok ? fmt(s.vbar(top) / r.robot.body_length) : "");
         if (r.options.simulate) {
             if (sim_ok)
-                os << "," << fmt(row.sim.vbar) << "," << fmt(row.sim.vbar / r.robot.body_length) << "," << fmt(row.sim.max_floquet)
-                   << "," << fmt(row.sim.min_n);
+                os << "," << fmt(row.sim.vbar) << "," << fmt(row.sim.vbar / r.robot.body_length) << ","
+                   << fmt(row.sim.max_floquet) << "," << fmt(row.sim.min_n);
             else
                 os << ",,,,";
         }

@@ -24,8 +24,8 @@ struct SweepOptions {
     int points = 0;
     int order = 4;
     bool simulate = false;
-    unsigned threads = 0;  // 0: all cores
-    bool progress = false; // progress bar on stderr (after one second)
+    unsigned threads = 0;   // 0: all cores
+    bool progress = false;  // progress bar on stderr (after one second)
 };
 
 // Whether a point lies inside the model's regime. Points outside are kept as
@@ -42,9 +42,9 @@ enum class PointStatus {
 const char* status_name(PointStatus s);
 
 struct SimulatedPoint {
-    double vbar = 0;          // period mean of v [m/s]
-    double max_floquet = 0;   // max |Floquet multiplier|
-    double min_n = 0;         // min N/(M g) along the orbit
+    double vbar = 0;         // period mean of v [m/s]
+    double max_floquet = 0;  // max |Floquet multiplier|
+    double min_n = 0;        // min N/(M g) along the orbit
 };
 
 struct SweepRow {
@@ -82,7 +82,8 @@ void check_sweep_options(const SweepOptions& options);
 // order >= 2), the model (a forced-route model) and the robot; UsageError
 // otherwise. Points outside the model's regime get a status (PointStatus);
 // UsageError if no point at all is valid.
-SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot, const SweepOptions& options);
+SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Robot& robot,
+                      const SweepOptions& options);
 
 // Periodic orbit of the dimensional model at Omega [rad/s]; thread-safe.
 SimulatedPoint simulate(const Robot& robot, double Omega);

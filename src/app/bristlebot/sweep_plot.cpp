@@ -42,15 +42,19 @@ std::string sweep_gnuplot_script(const SweepResult& r) {
     if (r.options.simulate)
         plots.push_back("'-' using 1:2 with points pt 7 ps 0.9 lc rgb 'black' title 'dimensional model, integrated'");
     if (series_gaps)
-        plots.push_back("'-' using 1:2 with points pt 2 ps 1.2 lc rgb '#888888' title 'series outside the model (n <= 0 or diverging)'");
+        plots.push_back(
+            "'-' using 1:2 with points pt 2 ps 1.2 lc rgb '#888888' title 'series outside the model (n <= 0 or "
+            "diverging)'");
     if (sim_gaps) plots.push_back("'-' using 1:2 with points pt 6 ps 1.2 lc rgb '#cc0000' title 'no periodic orbit'");
     s << "plot ";
     for (std::size_t i = 0; i < plots.size(); ++i) s << (i ? ", \\\n     " : "") << plots[i];
     s << "\n";
     for (int K = 2; K <= r.options.order; K += 2) {
         for (const SweepRow& row : r.rows) {
-            if (row.status == PointStatus::Ok) s << fmt(row.f_hz) << " " << fmt(1e3 * row.series.vbar(K)) << "\n";
-            else s << "\n";
+            if (row.status == PointStatus::Ok)
+                s << fmt(row.f_hz) << " " << fmt(1e3 * row.series.vbar(K)) << "\n";
+            else
+                s << "\n";
         }
         s << "e\n";
     }
