@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer
-# (build-asan, -O1 -g). UBSan aborts on the first finding
+# (build-asan, -O1 -g1: line tables are all a report needs). UBSan aborts on the first finding
 # (-fno-sanitize-recover=undefined); shift-base is off because CLN's inline
 # headers left-shift negative fixnums (cl_combine in cln/object.h) in every
 # translation unit that builds a small negative number, which is CLN's code,
@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitize=shift-base -fno-omit-frame-pointer -O1 -g"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-sanitize=shift-base -fno-omit-frame-pointer -O1 -g1"
 # Set before the build: the build runs bristlebot itself (tests/emit generates C++ with it).
 # fast_unwind_on_malloc=0: libcln has no frame pointers, so the fast unwinder stops inside it and
 # the start-up leak's stack would not show cl_prin_globals_init_helper for the suppression to match.
