@@ -8,11 +8,7 @@
 #   s mean(x_2) + <x_1^2> = 0 gives mean(x_2) = -1/(2 s |L(1)|^2).
 set -u
 bin="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-pass() { echo "PASS: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+. "$(dirname "$0")/../support/harness.sh"
 
 cat >"$work/sq.model" <<'M'
 model sq "oscillator with a sqrt(a) spring"
@@ -62,5 +58,4 @@ PY
 then pass "verify --model at a=2, K = 3: passed, mean(x) orders >= 3.7"; else fail "verify --model at a=2: rc=$(cat "$work/rc1") $(head -2 "$work/err")"; fi
 if cmp -s "$work/v1.json" "$work/v2.json"; then pass "verify at a=2: byte-identical twice"; else fail "verify at a=2 differs between runs"; fi
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

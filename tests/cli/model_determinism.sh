@@ -9,11 +9,7 @@
 set -u
 bin="$1"
 runs="${2:-10}"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0; passes=0
-pass() { echo "PASS: $1"; passes=$((passes + 1)); }
-fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
+. "$(dirname "$0")/../support/harness.sh"
 
 same_every_run() {  # description, highest accepted exit status, args... (JSON on stdout)
   local what="$1" max_rc="$2"; shift 2
@@ -48,5 +44,4 @@ for spec in bristlebot_forced:xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=1/3 shaken
   same_every_run "radius --model $model" 0 radius --model "$model" "${at[@]}" --order 24 --json -
 done
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
