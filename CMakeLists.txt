@@ -15,6 +15,13 @@ endif()
 
 option(BRISTLEBOT_BUILD_TESTS "Build the tests (tests/) and the benchmark target" ON)
 option(BRISTLEBOT_WARNINGS_AS_ERRORS "Turn compiler warnings into errors (CI sets this)" OFF)
+# How often the determinism tests repeat a command and compare bytes. The sanitizer job
+# lowers it: it looks for memory errors, which one or two runs show, and the repetitions
+# (the Release suite keeps ten) would be most of its time.
+set(BRISTLEBOT_DETERMINISM_RUNS 10 CACHE STRING "Repetitions in the determinism tests (at least 2)")
+if(NOT BRISTLEBOT_DETERMINISM_RUNS MATCHES "^[0-9]+$" OR BRISTLEBOT_DETERMINISM_RUNS LESS 2)
+  message(FATAL_ERROR "BRISTLEBOT_DETERMINISM_RUNS must be a whole number of at least 2, not '${BRISTLEBOT_DETERMINISM_RUNS}'")
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

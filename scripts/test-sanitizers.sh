@@ -25,7 +25,7 @@ start=$(date +%s)
 # No Python module here: an instrumented extension cannot be loaded into Debian's
 # uninstrumented python3 (the Release suite runs the python.* cases).
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRISTLEBOT_BUILD_PYTHON=OFF \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DBRISTLEBOT_DETERMINISM_RUNS=2 \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$(nproc)"
 built=$(date +%s)

@@ -7,23 +7,30 @@ add_compile_definitions(BRISTLEBOT_DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/deriva
 find_package(doctest REQUIRED)
 link_libraries(bristlebot_warnings doctest::doctest)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+# One ctest case per doctest case. doctest exits 0 when -tc= matches no case,
+# so a renamed or misspelt case would pass without running anything; its
+# summary line "test cases: 0 |" fails the test instead.
+function(bristlebot_doctest_case test_name executable doctest_case)
+  add_test(NAME ${test_name} COMMAND ${executable} -tc=${doctest_case})
+  set_tests_properties(${test_name} PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: 0 [|]")
+endfunction()
 
 add_test(NAME architecture.layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 add_executable(check_paper check/check_paper.cpp)
 target_link_libraries(check_paper PRIVATE bristlebot_check bristlebot_emit)
 foreach(case zero_order first_order second_order mean_velocity tuning_matrix forcing_first_order reversal self_check_symbolic)
-  add_test(NAME paper.${case} COMMAND check_paper -tc=${case})
+  bristlebot_doctest_case(paper.${case} check_paper ${case})
 endforeach()
 
 add_executable(check_residual check/check_residual.cpp)
 target_link_libraries(check_residual PRIVATE bristlebot_check bristlebot_emit)
 foreach(case residual_point_a residual_point_b exact_values rings_agree parity reversion numeric_rings)
-  add_test(NAME engine.${case} COMMAND check_residual -tc=${case})
+  bristlebot_doctest_case(engine.${case} check_residual ${case})
 endforeach()
 
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
-# verify --model, derive --numeric and radius of every gallery model, ten runs each, byte for byte.
-add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> 10)
+# verify --model, derive --numeric and radius of every gallery model, BRISTLEBOT_DETERMINISM_RUNS runs each (ten; the sanitizer job sets 2), byte for byte.
+add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> ${BRISTLEBOT_DETERMINISM_RUNS})
 set_tests_properties(cli.model_determinism PROPERTIES TIMEOUT 600)
 # A constant irrational at the point (sqrt(a) at a = 2): exact rings refuse in one line, --numeric and verify work.
 add_test(NAME cli.irrational_constants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/irrational_constants.sh $<TARGET_FILE:bristlebot>)
@@ -60,19 +67,19 @@ add_subdirectory(reliability)
 add_executable(check_forced check/check_forced.cpp)
 target_link_libraries(check_forced PRIVATE bristlebot_check bristlebot_emit)
 foreach(case residual routes_agree)
-  add_test(NAME forced.${case} COMMAND check_forced -tc=${case})
+  bristlebot_doctest_case(forced.${case} check_forced ${case})
 endforeach()
 
 add_executable(check_routes check/check_routes.cpp)
 target_link_libraries(check_routes PRIVATE bristlebot_check bristlebot_app)
 foreach(case eps_fixed_symbolic eps_fixed_point time_shift_symbolic time_shift_point reversal_amplitudes)
-  add_test(NAME routes.${case} COMMAND check_routes -tc=${case})
+  bristlebot_doctest_case(routes.${case} check_routes ${case})
 endforeach()
 
 add_executable(check_appendix check/check_appendix.cpp)
 target_link_libraries(check_appendix PRIVATE bristlebot_check bristlebot_emit)
 foreach(case equilibrium jacobian characteristic_polynomial routh_hurwitz engine_operator)
-  add_test(NAME appendix.${case} COMMAND check_appendix -tc=${case})
+  bristlebot_doctest_case(appendix.${case} check_appendix ${case})
 endforeach()
 
 # Issue 4's ratio: one periodic orbit against one evaluation of the generated series.

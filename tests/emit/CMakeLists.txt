@@ -64,7 +64,7 @@ add_test(NAME emit_cpp_generated COMMAND test_generated)
 add_executable(test_generated_vs_integration test_generated_vs_integration.cpp)
 target_link_libraries(test_generated_vs_integration PRIVATE bristlebot_generated bristlebot_app)
 foreach(K 2 4 6)
-  add_test(NAME emit_generated_vs_integration_order${K} COMMAND test_generated_vs_integration -tc=bristlebot_order${K})
+  bristlebot_doctest_case(emit_generated_vs_integration_order${K} test_generated_vs_integration bristlebot_order${K})
   set_tests_properties(emit_generated_vs_integration_order${K} PROPERTIES LABELS generated_vs_integration TIMEOUT 120)
 endforeach()
 

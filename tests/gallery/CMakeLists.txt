@@ -8,7 +8,7 @@ foreach(case duffing_closed_form modulated_pole_closed_form shaken_floor_is_the_
              bristlebot_model_file_matches_ngiven_system bristlebot_forced_model_file_matches_forced_system
              orders_duffing orders_duffing_odd orders_shaken_floor orders_bristlebot_transverse orders_twoleg
              orders_pendulum orders_bristlebot orders_bristlebot_forced orders_modulated_pole unintegrable_models)
-  add_test(NAME gallery.${case} COMMAND gallery_tests -tc=${case})
+  bristlebot_doctest_case(gallery.${case} gallery_tests ${case})
   set_tests_properties(gallery.${case} PROPERTIES TIMEOUT 300)
 endforeach()
 

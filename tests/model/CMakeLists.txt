@@ -24,5 +24,5 @@ target_link_libraries(test_model PRIVATE bristlebot_check bristlebot_emit)
 foreach(case parser_any_order parser_long_line parser_immutable closed_form_linear closed_form_exp_log
              closed_form_powers numeric_ring_check numeric_wrong_zero_order residual_check_new_functions
              trig_poly_access)
-  add_test(NAME model.${case} COMMAND test_model -tc=${case})
+  bristlebot_doctest_case(model.${case} test_model ${case})
 endforeach()

@@ -4,7 +4,7 @@ target_link_libraries(test_physical PRIVATE bristlebot_app)
 target_compile_definitions(test_physical PRIVATE ROBOTS_DIR="${PROJECT_SOURCE_DIR}/derivations/robots"
                                                  DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations")
 foreach(case mapping speed_toothbrush speed_lab reversal_toothbrush reversal_lab)
-  add_test(NAME physical.${case} COMMAND test_physical -tc=${case})
+  bristlebot_doctest_case(physical.${case} test_physical ${case})
   set_tests_properties(physical.${case} PROPERTIES TIMEOUT 60)
 endforeach()
 add_test(NAME physical.cli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:bristlebot>

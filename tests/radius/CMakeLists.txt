@@ -2,7 +2,7 @@
 add_executable(test_radius test_radius.cpp)
 target_link_libraries(test_radius PRIVATE bristlebot_resum bristlebot_app)
 foreach(case known_radius bristlebot)
-  add_test(NAME radius.${case} COMMAND test_radius -tc=${case})
+  bristlebot_doctest_case(radius.${case} test_radius ${case})
   set_tests_properties(radius.${case} PROPERTIES TIMEOUT 60)
 endforeach()
 add_test(NAME radius.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_radius.sh $<TARGET_FILE:bristlebot>)

@@ -1,12 +1,12 @@
 # The bad-input corpus (corpus.tsv, run by run_corpus.sh): every case one
 # error line with its exit status; and the determinism of the symbolic
-# order-6 derivation with the reversal (ten runs, byte-identical JSON).
+# order-6 derivation with the reversal (BRISTLEBOT_DETERMINISM_RUNS runs: ten, or 2 in the sanitizer job; byte-identical JSON).
 add_test(NAME reliability.corpus
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus.tsv)
 set_tests_properties(reliability.corpus PROPERTIES TIMEOUT 600)
 add_test(NAME reliability.determinism_order6
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:bristlebot> 10)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:bristlebot> ${BRISTLEBOT_DETERMINISM_RUNS})
 set_tests_properties(reliability.determinism_order6 PROPERTIES TIMEOUT 1500)
 add_test(NAME reliability.edge_behaviour
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/edge_behaviour.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots)

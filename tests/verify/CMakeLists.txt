@@ -3,7 +3,7 @@
 add_executable(verify_test_convergence test_convergence.cpp)
 target_link_libraries(verify_test_convergence PRIVATE bristlebot_app)
 foreach(K 1 2 3 4 6)
-  add_test(NAME verify_order_${K} COMMAND verify_test_convergence -tc=order_${K})
+  bristlebot_doctest_case(verify_order_${K} verify_test_convergence order_${K})
   set_tests_properties(verify_order_${K} PROPERTIES TIMEOUT 60)
 endforeach()
 add_test(NAME verify_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_verify.sh $<TARGET_FILE:bristlebot>)
