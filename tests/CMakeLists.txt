@@ -12,7 +12,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # summary line "test cases: 0 |" fails the test instead.
 function(bristlebot_doctest_case test_name executable doctest_case)
   add_test(NAME ${test_name} COMMAND ${executable} -tc=${doctest_case})
-  set_tests_properties(${test_name} PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: 0 [|]")
+  set_tests_properties(${test_name} PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: +0 [|]")
 endfunction()
 
 add_test(NAME architecture.layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)

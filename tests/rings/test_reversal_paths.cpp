@@ -9,17 +9,72 @@
 //    omega = 1 by GiNaC differentiation.
 // The delta_p do not depend on xi (it is eliminated through omega), so the
 // two must be equal coefficient by coefficient.
+// Both routes end in the same reversion routine (reversal_series), so its
+// result is also checked against a root found without it: the truncated
+// velocity V(eta, omega) = sum_(j <= K) mean(w_j)(omega) eta^j of the
+// symbolic route has a root omega*(eta) near omega = at, found by Newton's
+// method in 60-digit floats, and sum_(p <= P) delta_p eta^p must agree with
+// it to O(eta^(P+1)), P = K - L: the error must shrink at least that fast
+// between eta = 1/40 and 1/80 (observed order above P + 1/2).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
 #include "engine/derivation.h"
 
+#include "series/scoped_digits.h"
+
+#include <cmath>
 #include <memory>
 #include <string>
 
 using namespace bristlebot;
 
 namespace {
+
+using GiNaC::ex;
+
+// The root omega*(eta) of the truncated velocity (Newton from omega = at),
+// minus the partial sum of the reversal series, in absolute value.
+double root_minus_series(const std::vector<ex>& mean_velocity, const std::vector<ex>& omega_inv, const ex& omega,
+                         const ex& at, const GiNaC::numeric& eta) {
+    ex V = 0;
+    for (std::size_t j = 0; j < mean_velocity.size(); ++j) V += mean_velocity[j] * GiNaC::pow(eta, static_cast<int>(j));
+    const ex dV = V.diff(GiNaC::ex_to<GiNaC::symbol>(omega));
+    GiNaC::numeric w = GiNaC::ex_to<GiNaC::numeric>(at.evalf());
+    for (int it = 0; it < 60; ++it) {
+        const GiNaC::numeric step =
+            GiNaC::ex_to<GiNaC::numeric>((V.subs(omega == w) / dV.subs(omega == w)).evalf());
+        w -= step;
+        if (GiNaC::abs(step) < GiNaC::numeric("1e-55")) break;
+    }
+    ex series = 0;
+    for (std::size_t p = 0; p < omega_inv.size(); ++p) series += omega_inv[p] * GiNaC::pow(eta, static_cast<int>(p));
+    return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>((w - series).evalf())).to_double();
+}
+
+void check_against_root(const Model& model, const Derivation& omega_free, const Derivation& at_point) {
+    const ScopedDigits precision(60);
+    const Reversal& r = *model.reversal();
+    const ex omega = *model.parameter_symbol(r.parameter);
+    const ex xi = *model.parameter_symbol(r.eliminated);
+    GiNaC::exmap values = omega_free.point.substitutions();  // omega free, xi = lambda*omega^2
+    values.erase(omega);
+    values[xi] = r.elimination.subs(values);
+    std::vector<ex> velocity;  // mean(w_j) as functions of omega alone
+    int leading = -1;
+    for (std::size_t j = 0; j < omega_free.mean_velocity.size(); ++j) {
+        velocity.push_back(GiNaC::normal(omega_free.mean_velocity[j].subs(values)));
+        if (leading < 0 && !velocity.back().is_zero()) leading = static_cast<int>(j);
+    }
+    REQUIRE(leading >= 0);
+    const int P = omega_free.order - leading;
+    const double e1 = root_minus_series(velocity, at_point.omega_inv, omega, r.at, GiNaC::numeric(1, 40));
+    const double e2 = root_minus_series(velocity, at_point.omega_inv, omega, r.at, GiNaC::numeric(1, 80));
+    const double observed = std::log2(e1 / e2);
+    INFO("root minus series: " << e1 << " at eta = 1/40, " << e2 << " at 1/80, observed order " << observed
+                               << ", at least " << P + 1 << " expected");
+    CHECK(observed > P + 0.5);
+}
 
 void check_two_routes(const std::string& model_file, const std::string& without_xi, int order) {
     auto model = std::make_shared<const Model>(Model::from_file(model_file));
@@ -39,6 +94,7 @@ void check_two_routes(const std::string& model_file, const std::string& without_
         nonzero += !at_point.omega_inv[p].is_zero();
     }
     CHECK(nonzero >= 2);  // not only delta_0 = 1
+    check_against_root(*model, omega_free, at_point);
 }
 
 }  // namespace
