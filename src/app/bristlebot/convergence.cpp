@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -245,14 +246,14 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
 
     // 3. reversal frequency, xi = lambda omega^2, omega symbolic in the derivation.
     if (opt.reversal) {
-        std::ostringstream spec;
-        bool first = true;
+        std::map<std::string, GiNaC::numeric> given;  // the point without xi and omega
         for (const auto& e : point.entries()) {
             if (e.origin != "given" || e.name == "xi" || e.name == "omega") continue;
-            spec << (first ? "" : ",") << e.name << "=" << exact_string(e.value);
-            first = false;
+            if (!GiNaC::is_a<GiNaC::numeric>(e.value))
+                throw std::logic_error("given parameter " + e.name + " not a number");
+            given.emplace(e.name, GiNaC::ex_to<GiNaC::numeric>(e.value));
         }
-        const ParameterPoint rpoint = ParameterPoint::parse(spec.str(), m);
+        const ParameterPoint rpoint = ParameterPoint::from_values(given, m);
         DerivationOptions ropt;
         ropt.order = std::max(K, 4);
         ropt.reversal = true;
@@ -313,7 +314,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
                 bracketed = (flo <= 0) != (fhi <= 0);
                 if (!bracketed && lo <= 0.5 && hi >= 2.0)
                     throw NumericFailure("mean(w) does not change sign for omega in [0.5, 2] at eta=" +
-                                         short_number(eta) + " (" + spec.str() + ")");
+                                         short_number(eta) + " (" + rep.point + ")");
             }
             std::uintmax_t iters = 100;
             const auto root = boost::math::tools::toms748_solve(
