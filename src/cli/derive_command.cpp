@@ -26,14 +26,32 @@ struct DeriveOptions {
     bool yes = false;
 };
 
+// The terms of e's numerator as e is written (a sum, or a product whose one
+// factor that is neither a number nor a negative power is a sum): the
+// engine's coefficients are written over their reduced denominators, so
+// this needs no gcd (numer_denom would recompute them).
+std::size_t numerator_terms(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::add>(e)) return e.nops();
+    if (!GiNaC::is_a<GiNaC::mul>(e)) return 1;
+    GiNaC::ex sum;
+    std::size_t factors = 0;
+    for (const GiNaC::ex& f : e) {
+        if (GiNaC::is_a<GiNaC::numeric>(f)) continue;
+        if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+            GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+            continue;
+        sum = f;
+        ++factors;
+    }
+    return factors == 1 && GiNaC::is_a<GiNaC::add>(sum) ? sum.nops() : 1;
+}
+
 // An exact expression for a terminal: itself if short, else its size.
 std::string brief(const GiNaC::ex& e) {
     const std::string s = exact_string(e);
     if (s.size() <= 90) return s;
-    const GiNaC::ex nd = GiNaC::numer_denom(e);
-    const auto terms = [](const GiNaC::ex& x) { return GiNaC::is_a<GiNaC::add>(x) ? x.nops() : std::size_t(1); };
     std::ostringstream out;
-    out << "<" << terms(nd.op(0)) << "-term numerator, " << s.size() << " characters>";
+    out << "<" << numerator_terms(e) << "-term numerator, " << s.size() << " characters>";
     return out.str();
 }
 

@@ -151,6 +151,26 @@ exmap reversal_values(const Derivation& d, const Model& m, const symbol& p, cons
     return values;
 }
 
+// A coefficient as RationalFunction::to_ex writes it, numerator times
+// negative whole powers of the basis factors, split there: already reduced,
+// so numer_denom's gcds (most of the cost of this step) are not needed.
+std::pair<ex, ex> written_quotient(const ex& v) {
+    const auto denominator_factor = [](const ex& f) {
+        return is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer() &&
+               ex_to<numeric>(f.op(1)).is_negative();
+    };
+    if (denominator_factor(v)) return {1, pow(v.op(0), -v.op(1))};
+    if (!is_a<mul>(v)) return {v, 1};
+    ex numerator = 1, denominator = 1;
+    for (const ex& f : v) {
+        if (denominator_factor(f))
+            denominator *= pow(f.op(0), -f.op(1));
+        else
+            numerator *= f;
+    }
+    return {numerator, denominator};
+}
+
 // Velocity numerators/denominators with the model's relation substituted:
 // the symbolic run's own mean velocities (p and x free), or a symbolic run
 // in which p is free.
@@ -161,8 +181,8 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
     std::vector<std::pair<ex, ex>> out;
     if (reuse) {
         for (const ex& v : d.mean_velocity) {
-            const ex nd = numer_denom(v);  // already canonical: cheap
-            out.emplace_back(expand(nd.op(0).subs(values)), expand(nd.op(1).subs(values)));
+            const auto [numerator, denominator] = written_quotient(v);
+            out.emplace_back(expand(numerator.subs(values)), expand(denominator.subs(values)));
         }
         return out;
     }

@@ -1,8 +1,12 @@
 #include "model/canonical_print.h"
 
+#include <cln/integer.h>
+
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace bristlebot {
@@ -12,6 +16,17 @@ using namespace GiNaC;
 namespace {
 
 std::string number(const numeric& n) {
+    // Most coefficients are small rationals: printed as GiNaC prints them
+    // ("-3", "5/4") without a stream per number.
+    const auto fits_long = [](const numeric& i) { return cln::integer_length(cln::the<cln::cl_I>(i.to_cl_N())) < 63; };
+    if (n.is_rational()) {
+        const numeric p = n.numer(), q = n.denom();
+        if (fits_long(p) && fits_long(q)) {
+            std::string s = std::to_string(p.to_long());
+            if (!q.is_equal(numeric(1))) s += "/" + std::to_string(q.to_long());
+            return s;
+        }
+    }
     std::ostringstream s;
     s << dflt << ex(n);
     return s.str();
@@ -24,6 +39,18 @@ bool needs_parens_as_factor(const ex& e) {
 std::string print(const ex& e);
 std::string print_add(const ex& e);
 
+// The order of the terms of a sum: by text without a leading sign, so that
+// x and -x sit together, then by the sign.
+void sort_terms(std::vector<std::string>& terms) {
+    std::sort(terms.begin(), terms.end(), [](const std::string& a, const std::string& b) {
+        std::string_view ua(a), ub(b);
+        if (!ua.empty() && ua[0] == '-') ua.remove_prefix(1);
+        if (!ub.empty() && ub[0] == '-') ub.remove_prefix(1);
+        const int c = ua.compare(ub);
+        return c != 0 ? c < 0 : a < b;
+    });
+}
+
 std::string factor_string(const ex& e) {
     const std::string s = print(e);
     return needs_parens_as_factor(e) || is_a<mul>(e) ? "(" + s + ")" : s;
@@ -34,7 +61,65 @@ std::string print_power(const ex& e) { return power_string(e.op(0), e.op(1)); }
 
 // +1 or -1 at a fixed generic point: the sign convention for sums inside
 // products (GiNaC may store a sum a either as a or as -(-a)).
+// The generic point: the i-th symbol in name order takes (2i + 3)/(i + 5).
+// Fast path: a polynomial (rational coefficients, whole powers of symbols)
+// evaluated in doubles, with the sum of the terms' magnitudes. Where the
+// value exceeds a margin (1e-10 of that sum, more for huge sums), rounding cannot have changed its sign:
+// it is the sign of the exact value, which the evaluation at GiNaC's
+// precision in sum_sign finds too. Otherwise, or for any other expression,
+// that evaluation decides.
+bool double_sign(const ex& a, int& sign) {
+    if (!is_a<add>(a)) return false;
+    std::map<std::string, std::pair<ex, double>> value_of;
+    for (const_preorder_iterator it = a.preorder_begin(); it != a.preorder_end(); ++it) {
+        if (!is_a<symbol>(*it)) continue;
+        const auto [entry, added] = value_of.emplace(ex_to<symbol>(*it).get_name(), std::make_pair(*it, 0.0));
+        if (!added && !entry->second.first.is_equal(*it)) return false;  // two symbols of one name
+    }
+    int i = 0;
+    for (auto& [name, v] : value_of) v.second = double(2 * i + 3) / double(i + 5), ++i;
+    auto factor_value = [&](const ex& f, double& out) {
+        if (is_a<numeric>(f)) {
+            const numeric& n = ex_to<numeric>(f);
+            if (!n.is_rational()) return false;
+            out = n.to_double();
+            return true;
+        }
+        ex base = f, expo = 1;
+        if (is_a<power>(f)) base = f.op(0), expo = f.op(1);
+        if (!is_a<symbol>(base) || !is_a<numeric>(expo) || !ex_to<numeric>(expo).is_integer()) return false;
+        out = std::pow(value_of[ex_to<symbol>(base).get_name()].second, ex_to<numeric>(expo).to_int());
+        return true;
+    };
+    double sum = 0, magnitude = 0;
+    std::size_t terms = 0, most_factors = 1;
+    for (const ex& term : a) {
+        double t = 1, f = 0;
+        if (is_a<mul>(term)) {
+            for (const ex& x : term) {
+                if (!factor_value(x, f)) return false;
+                t *= f;
+            }
+            most_factors = std::max(most_factors, term.nops());
+        } else {
+            if (!factor_value(term, f)) return false;
+            t = f;
+        }
+        sum += t;
+        magnitude += std::abs(t);
+        ++terms;
+    }
+    // Each term is within (factors + 2) roundings of its value, the sum within
+    // `terms` more: far below this margin.
+    const double margin = std::max(1e-10, 1e-14 * double(terms + most_factors)) * magnitude;
+    if (!std::isfinite(sum) || !std::isfinite(magnitude) || !(std::abs(sum) > margin)) return false;
+    sign = sum < 0 ? -1 : 1;
+    return true;
+}
+
 int sum_sign(const ex& a) {
+    int sign = 0;
+    if (double_sign(a, sign)) return sign;
     std::map<std::string, ex> by_name;
     for (const_preorder_iterator it = a.preorder_begin(); it != a.preorder_end(); ++it)
         if (is_a<symbol>(*it)) by_name.emplace(ex_to<symbol>(*it).get_name(), *it);
@@ -101,17 +186,14 @@ std::string print_mul(const ex& e) {
 std::string print_add(const ex& e) {
     std::vector<std::string> terms;
     for (const ex& t : e) terms.push_back(print(t));
-    // Sort by text without a leading sign, so that x and -x sit together.
-    std::sort(terms.begin(), terms.end(), [](const std::string& a, const std::string& b) {
-        const std::string ua = a[0] == '-' ? a.substr(1) : a, ub = b[0] == '-' ? b.substr(1) : b;
-        return ua != ub ? ua < ub : a < b;
-    });
+    sort_terms(terms);
+    std::size_t size = 0;
+    for (const auto& t : terms) size += t.size() + 1;
     std::string out;
+    out.reserve(size);
     for (const auto& t : terms) {
-        if (out.empty())
-            out = t;
-        else
-            out += (t[0] == '-' ? "" : "+") + t;
+        if (!out.empty() && t[0] != '-') out += '+';
+        out += t;
     }
     return out;
 }
@@ -199,10 +281,7 @@ std::string latex_mul(const exvector& factors) {
 std::string latex_add(const ex& e) {
     std::vector<std::string> terms;
     for (const ex& t : e) terms.push_back(latex(t));
-    std::sort(terms.begin(), terms.end(), [](const std::string& a, const std::string& b) {
-        const std::string ua = a[0] == '-' ? a.substr(1) : a, ub = b[0] == '-' ? b.substr(1) : b;
-        return ua != ub ? ua < ub : a < b;
-    });
+    sort_terms(terms);
     std::string out;
     for (const auto& t : terms) out += (out.empty() || t[0] == '-' ? "" : "+") + t;
     return out;

@@ -151,15 +151,27 @@ ex Polynomial::to_ex(const Polynomial& re, const Polynomial& im, const VariableS
         }
     }
     fmpq_clear(q);
-    exvector sum;
+    // Built as (monomial, coefficient) pairs, each monomial one product of
+    // powers: GiNaC evaluates every term once, not once per factor.
+    epvector sum;
     sum.reserve(terms.size());
+    ex constant = 0;
+    exvector factors;
     for (const auto& [exponents, c] : terms) {
-        ex m = numeric(cln::complex(c.first, c.second));
-        for (std::size_t i = 0; i < vars.size(); ++i)
-            if (exponents[i]) m *= pow(vars.variable(i), static_cast<int>(exponents[i]));
-        sum.push_back(m);
+        const numeric coefficient(cln::complex(c.first, c.second));
+        factors.clear();
+        for (std::size_t i = 0; i < vars.size(); ++i) {
+            if (exponents[i] == 1)
+                factors.push_back(vars.variable(i));
+            else if (exponents[i])
+                factors.push_back(pow(vars.variable(i), static_cast<int>(exponents[i])));
+        }
+        if (factors.empty())
+            constant = coefficient;
+        else
+            sum.emplace_back(factors.size() == 1 ? factors[0] : ex(mul(factors)), coefficient);
     }
-    return add(sum);
+    return add(std::move(sum), constant);
 }
 
 }  // namespace bristlebot
