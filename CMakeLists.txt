@@ -22,6 +22,12 @@ set(BRISTLEBOT_DETERMINISM_RUNS 10 CACHE STRING "Repetitions in the determinism 
 if(NOT BRISTLEBOT_DETERMINISM_RUNS MATCHES "^[0-9]+$" OR BRISTLEBOT_DETERMINISM_RUNS LESS 2)
   message(FATAL_ERROR "BRISTLEBOT_DETERMINISM_RUNS must be a whole number of at least 2, not '${BRISTLEBOT_DETERMINISM_RUNS}'")
 endif()
+# Every test's time limit is given for the Release build; the sanitizer build runs
+# several times slower and scales them all (tests/CMakeLists.txt, bristlebot_timeout).
+set(BRISTLEBOT_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's time limit (the sanitizer job sets 6)")
+if(NOT BRISTLEBOT_TIMEOUT_SCALE MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "BRISTLEBOT_TIMEOUT_SCALE must be a positive whole number, not '${BRISTLEBOT_TIMEOUT_SCALE}'")
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

@@ -25,13 +25,14 @@ start=$(date +%s)
 # No Python module here: an instrumented extension cannot be loaded into Debian's
 # uninstrumented python3 (the Release suite runs the python.* cases).
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBRISTLEBOT_BUILD_PYTHON=OFF \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DBRISTLEBOT_DETERMINISM_RUNS=2 \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DBRISTLEBOT_DETERMINISM_RUNS=2 -DBRISTLEBOT_TIMEOUT_SCALE=6 \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build build-asan -j"$(nproc)"
 built=$(date +%s)
-# The sanitizers make a run ~2-5x slower. ctest --timeout only applies to tests without a
-# TIMEOUT property (CMake 3.25 cannot scale the properties); a test too slow under ASan gets a
-# longer TIMEOUT in its CMakeLists.txt, never a skip.
+# The sanitizers make a run ~2-5x slower: BRISTLEBOT_TIMEOUT_SCALE=6 above multiplies every
+# test's TIMEOUT (ctest --timeout covers only tests without one). A slow test gets more time,
+# never a skip; BRISTLEBOT_DETERMINISM_RUNS=2 keeps two runs of each determinism comparison
+# (the Release suite runs ten).
 (cd build-asan && ctest --output-on-failure -j"$(nproc)" --timeout 1500)
 done_=$(date +%s)
 echo "sanitizer build: $((built - start)) s, sanitizer ctest: $((done_ - built)) s"

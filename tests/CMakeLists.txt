@@ -10,6 +10,13 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 # One ctest case per doctest case. doctest exits 0 when -tc= matches no case,
 # so a renamed or misspelt case would pass without running anything; its
 # summary line "test cases: 0 |" fails the test instead.
+# A test's time limit, given in seconds of the Release build: the sanitizer
+# job, several times slower, scales every limit by BRISTLEBOT_TIMEOUT_SCALE
+# (ctest cannot scale TIMEOUT properties itself).
+function(bristlebot_timeout seconds)  # test names follow
+  math(EXPR scaled "${seconds} * ${BRISTLEBOT_TIMEOUT_SCALE}")
+  set_tests_properties(${ARGN} PROPERTIES TIMEOUT ${scaled})
+endfunction()
 function(bristlebot_doctest_case test_name executable doctest_case)
   add_test(NAME ${test_name} COMMAND ${executable} -tc=${doctest_case})
   set_tests_properties(${test_name} PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: +0 [|]")
@@ -31,12 +38,12 @@ endforeach()
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
 # verify --model, derive --numeric and radius of every gallery model, BRISTLEBOT_DETERMINISM_RUNS runs each (ten; the sanitizer job sets 2), byte for byte.
 add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> ${BRISTLEBOT_DETERMINISM_RUNS})
-set_tests_properties(cli.model_determinism PROPERTIES TIMEOUT 600)
+bristlebot_timeout(600 cli.model_determinism)
 # A constant irrational at the point (sqrt(a) at a = 2): exact rings refuse in one line, --numeric and verify work.
 add_test(NAME cli.irrational_constants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/irrational_constants.sh $<TARGET_FILE:bristlebot>)
 add_test(NAME cli.output_files COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_output.sh $<TARGET_FILE:bristlebot>
                                   ${PROJECT_SOURCE_DIR}/derivations/robots)
-set_tests_properties(cli.output_files PROPERTIES TIMEOUT 600)
+bristlebot_timeout(600 cli.output_files)
 
 # `cmake --build build --target benchmark` runs the engine benchmark (tests/bench).
 add_executable(bench_engine EXCLUDE_FROM_ALL bench/bench_engine.cpp)
@@ -94,4 +101,4 @@ add_custom_command(TARGET benchmark POST_BUILD COMMAND bench_emit)
 # The installed library and CMake package, used by examples/cpp (issue 15).
 add_test(NAME install.consumer_project
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:bristlebot>)
-set_tests_properties(install.consumer_project PROPERTIES TIMEOUT 300)
+bristlebot_timeout(300 install.consumer_project)

@@ -65,7 +65,8 @@ add_executable(test_generated_vs_integration test_generated_vs_integration.cpp)
 target_link_libraries(test_generated_vs_integration PRIVATE bristlebot_generated bristlebot_app)
 foreach(K 2 4 6)
   bristlebot_doctest_case(emit_generated_vs_integration_order${K} test_generated_vs_integration bristlebot_order${K})
-  set_tests_properties(emit_generated_vs_integration_order${K} PROPERTIES LABELS generated_vs_integration TIMEOUT 120)
+  set_tests_properties(emit_generated_vs_integration_order${K} PROPERTIES LABELS generated_vs_integration)
+  bristlebot_timeout(120 emit_generated_vs_integration_order${K})
 endforeach()
 
 # Formulas for other systems (issue 15): sympy and Wolfram read back exactly,
@@ -76,7 +77,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME emit_formula_exports
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_formula_exports.py $<TARGET_FILE:bristlebot>
                    ${CMAKE_CURRENT_BINARY_DIR}/formula_exports "${OCTAVE_CLI}")
-  set_tests_properties(emit_formula_exports PROPERTIES TIMEOUT 300)
+  bristlebot_timeout(300 emit_formula_exports)
 endif()
 
 # The paper as one application: errata section and names only where declared.
@@ -87,7 +88,7 @@ add_test(NAME emit_example_generated
          COMMAND ${CMAKE_COMMAND} -DBRISTLEBOT=$<TARGET_FILE:bristlebot> -DCXX=${CMAKE_CXX_COMPILER}
                  -DSOURCE=${PROJECT_SOURCE_DIR}/examples/generated -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_generated
                  -P ${PROJECT_SOURCE_DIR}/examples/generated/check_example.cmake)
-set_tests_properties(emit_example_generated PROPERTIES TIMEOUT 300)
+bristlebot_timeout(300 emit_example_generated)
 
 # Two models' generated code in one program (namespaces named after the model).
 add_executable(test_two_models test_two_models.cpp)

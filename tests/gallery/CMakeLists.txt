@@ -9,7 +9,7 @@ foreach(case duffing_closed_form modulated_pole_closed_form shaken_floor_is_the_
              orders_duffing orders_duffing_odd orders_shaken_floor orders_bristlebot_transverse orders_twoleg
              orders_pendulum orders_bristlebot orders_bristlebot_forced orders_modulated_pole unintegrable_models)
   bristlebot_doctest_case(gallery.${case} gallery_tests ${case})
-  set_tests_properties(gallery.${case} PROPERTIES TIMEOUT 300)
+  bristlebot_timeout(300 gallery.${case})
 endforeach()
 
 # --- generated C++ vs integration (issue 16), one executable per model ---------
@@ -42,7 +42,8 @@ foreach(entry ${gallery_generated})
     GENERATED_HEADER="${name}_order4.h" GENERATED_NAMESPACE=${name}_order4 GALLERY_MODEL="${name}" GALLERY_AT="${at}"
     "GALLERY_UNKNOWNS=${unknowns}" GALLERY_HAS_VELOCITY=${velocity} GALLERY_ETA_SCALE=${eta_scale})
   add_test(NAME generated_vs_integration.${name} COMMAND generated_vs_integration_${name})
-  set_tests_properties(generated_vs_integration.${name} PROPERTIES LABELS generated_vs_integration TIMEOUT 300)
+  set_tests_properties(generated_vs_integration.${name} PROPERTIES LABELS generated_vs_integration)
+  bristlebot_timeout(300 generated_vs_integration.${name})
 endforeach()
 
 find_program(GALLERY_PDFLATEX pdflatex)
@@ -50,4 +51,4 @@ if(NOT GALLERY_PDFLATEX)
   set(GALLERY_PDFLATEX "")
 endif()
 add_test(NAME gallery.cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_gallery.sh $<TARGET_FILE:bristlebot> ${GALLERY_PDFLATEX})
-set_tests_properties(gallery.cli PROPERTIES TIMEOUT 300)
+bristlebot_timeout(300 gallery.cli)

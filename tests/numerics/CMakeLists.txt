@@ -3,7 +3,7 @@ foreach(t test_linearization test_periodic_orbit test_series_ngiven test_dimensi
   add_executable(numerics_${t} ${t}.cpp)
   target_link_libraries(numerics_${t} PRIVATE bristlebot_app)  # the paper's hand-written systems
   add_test(NAME numerics_${t} COMMAND numerics_${t})
-  set_tests_properties(numerics_${t} PROPERTIES TIMEOUT 120)
+  bristlebot_timeout(120 numerics_${t})
 endforeach()
 
 # Benchmark (not a test): median time of one periodic orbit to residual < 1e-12.

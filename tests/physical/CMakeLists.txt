@@ -5,8 +5,8 @@ target_compile_definitions(test_physical PRIVATE ROBOTS_DIR="${PROJECT_SOURCE_DI
                                                  DERIVATIONS_DIR="${PROJECT_SOURCE_DIR}/derivations")
 foreach(case mapping speed_toothbrush speed_lab reversal_toothbrush reversal_lab)
   bristlebot_doctest_case(physical.${case} test_physical ${case})
-  set_tests_properties(physical.${case} PROPERTIES TIMEOUT 60)
+  bristlebot_timeout(60 physical.${case})
 endforeach()
 add_test(NAME physical.cli_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep.sh $<TARGET_FILE:bristlebot>
                                          ${PROJECT_SOURCE_DIR}/derivations/robots)
-set_tests_properties(physical.cli_sweep PROPERTIES TIMEOUT 300)
+bristlebot_timeout(300 physical.cli_sweep)

@@ -4,10 +4,10 @@
 add_test(NAME reliability.corpus
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots
                  ${CMAKE_CURRENT_SOURCE_DIR}/corpus.tsv)
-set_tests_properties(reliability.corpus PROPERTIES TIMEOUT 600)
+bristlebot_timeout(600 reliability.corpus)
 add_test(NAME reliability.determinism_order6
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:bristlebot> ${BRISTLEBOT_DETERMINISM_RUNS})
-set_tests_properties(reliability.determinism_order6 PROPERTIES TIMEOUT 1500)
+bristlebot_timeout(1500 reliability.determinism_order6)
 add_test(NAME reliability.edge_behaviour
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/edge_behaviour.sh $<TARGET_FILE:bristlebot> ${PROJECT_SOURCE_DIR}/derivations/robots)
-set_tests_properties(reliability.edge_behaviour PROPERTIES TIMEOUT 600)
+bristlebot_timeout(600 reliability.edge_behaviour)

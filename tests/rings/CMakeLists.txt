@@ -6,7 +6,7 @@ target_compile_definitions(test_rings_golden PRIVATE GOLDEN_DIR="${CMAKE_CURRENT
 foreach(case point1_order8 point1_order16 point1_order32 point2_order8 point2_order24 omega_symbolic_order6
              symbolic_order4 symbolic_order6)
   bristlebot_doctest_case(rings.golden_${case} test_rings_golden ${case})
-  set_tests_properties(rings.golden_${case} PROPERTIES TIMEOUT 300)
+  bristlebot_timeout(300 rings.golden_${case})
 endforeach()
 
 # The reversal series at a rational point against the symbolic route (exact
@@ -16,5 +16,5 @@ target_link_libraries(test_reversal_paths PRIVATE bristlebot_engine)
 target_compile_definitions(test_reversal_paths PRIVATE ODD_ORDERS_MODEL="${CMAKE_CURRENT_SOURCE_DIR}/odd_orders.model")
 foreach(case bristlebot_tuned bristlebot_forced shaken_floor odd_orders)
   bristlebot_doctest_case(rings.reversal_two_routes_${case} test_reversal_paths ${case})
-  set_tests_properties(rings.reversal_two_routes_${case} PROPERTIES TIMEOUT 600)
+  bristlebot_timeout(600 rings.reversal_two_routes_${case})
 endforeach()

@@ -42,8 +42,7 @@ double root_minus_series(const std::vector<ex>& mean_velocity, const std::vector
     const ex dV = V.diff(GiNaC::ex_to<GiNaC::symbol>(omega));
     GiNaC::numeric w = GiNaC::ex_to<GiNaC::numeric>(at.evalf());
     for (int it = 0; it < 60; ++it) {
-        const GiNaC::numeric step =
-            GiNaC::ex_to<GiNaC::numeric>((V.subs(omega == w) / dV.subs(omega == w)).evalf());
+        const GiNaC::numeric step = GiNaC::ex_to<GiNaC::numeric>((V.subs(omega == w) / dV.subs(omega == w)).evalf());
         w -= step;
         if (GiNaC::abs(step) < GiNaC::numeric("1e-55")) break;
     }
