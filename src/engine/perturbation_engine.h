@@ -56,6 +56,7 @@ public:
     static Elem zero() { return 0.0; }
     static bool is_zero(Elem x) { return x == 0.0; }
     static Elem conj(Elem x) { return x; }
+    static void accumulate(Elem& acc, Elem x) { acc += x; }
     static void add_mul(Elem& acc, Elem x, Elem y) { acc += x * y; }
     static void add_mul_mirror(Elem& sum, Elem& mirror, Elem x, Elem y, bool) {
         sum += x * y;

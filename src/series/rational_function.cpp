@@ -7,30 +7,12 @@ namespace bristlebot {
 
 using namespace GiNaC;
 
-RationalFunction::RationalFunction(const cln::cl_RA& number, DenominatorBasis* basis) : basis_(basis) {
-    fmpq_t q;
-    fmpq_init(q);
-    to_fmpq(q, number);
-    re_ = Polynomial(q);
-    fmpq_clear(q);
-}
-
-RationalFunction RationalFunction::from_ex(const ex& e, DenominatorBasis& basis) {
-    const ex nd = numer_denom(normal(e));
-    std::vector<unsigned> den;
-    const ex unit = basis.factorize(nd.op(1), den);
-    Polynomial im;
-    Polynomial re = Polynomial::from_ex(expand(nd.op(0) / unit), basis.variables(), &im);
-    return RationalFunction(std::move(re), std::move(im), std::move(den), &basis);
-}
-
 namespace {
-bool same_exponents(const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
-    const std::size_t n = std::max(a.size(), b.size());
-    for (std::size_t i = 0; i < n; ++i)
-        if ((i < a.size() ? a[i] : 0) != (i < b.size() ? b[i] : 0)) return false;
-    return true;
+void trim(std::vector<unsigned>& den) {
+    while (!den.empty() && den.back() == 0) den.pop_back();
 }
+
+bool same_exponents(const std::vector<unsigned>& a, const std::vector<unsigned>& b) { return a == b; }
 
 // The product of the basis powers that lift denominator d to `common`;
 // false if there are none (d == common).
@@ -53,117 +35,185 @@ void lift(Polynomial& re, Polynomial& im, const Polynomial& factor) {
 }
 }  // namespace
 
-RationalFunction operator+(const RationalFunction& a, const RationalFunction& b) {
-    if (a.is_zero()) return b;
-    if (b.is_zero()) return a;
-    DenominatorBasis& basis = *(a.basis_ ? a.basis_ : b.basis_);
-    if (same_exponents(a.den_, b.den_))
-        return RationalFunction(a.re_ + b.re_, a.im_ + b.im_, a.den_.size() >= b.den_.size() ? a.den_ : b.den_, &basis);
-    std::vector<unsigned> common(std::max(a.den_.size(), b.den_.size()), 0);
-    for (std::size_t i = 0; i < common.size(); ++i)
-        common[i] = std::max(i < a.den_.size() ? a.den_[i] : 0u, i < b.den_.size() ? b.den_[i] : 0u);
-    Polynomial re = a.re_, im = a.im_, factor;
-    if (lift_factor(a.den_, common, basis, factor)) lift(re, im, factor);
-    if (lift_factor(b.den_, common, basis, factor)) {
-        Polynomial bre = b.re_, bim = b.im_;
-        lift(bre, bim, factor);
-        re += bre;
-        im += bim;
-    } else {
-        re += b.re_;
-        im += b.im_;
+RationalFunction::RationalFunction(Polynomial re, Polynomial im, std::vector<unsigned> den, DenominatorBasis* basis)
+    : basis_(basis) {
+    if (re.is_zero() && im.is_zero()) return;
+    trim(den);
+    parts_.push_back({std::move(re), std::move(im), std::move(den)});
+}
+
+RationalFunction::RationalFunction(const cln::cl_RA& number, DenominatorBasis* basis) : basis_(basis) {
+    fmpq_t q;
+    fmpq_init(q);
+    to_fmpq(q, number);
+    Polynomial re(q);
+    fmpq_clear(q);
+    if (!re.is_zero()) parts_.push_back({std::move(re), Polynomial(), {}});
+}
+
+RationalFunction RationalFunction::from_ex(const ex& e, DenominatorBasis& basis) {
+    const ex nd = numer_denom(normal(e));
+    std::vector<unsigned> den;
+    const ex unit = basis.factorize(nd.op(1), den);
+    Polynomial im;
+    Polynomial re = Polynomial::from_ex(expand(nd.op(0) / unit), basis.variables(), &im);
+    return RationalFunction(std::move(re), std::move(im), std::move(den), &basis);
+}
+
+const RationalFunction::Fraction& RationalFunction::combined() const {
+    static const Fraction zero;
+    if (parts_.empty()) return zero;
+    if (parts_.size() == 1) return parts_.front();
+    std::vector<unsigned> common;
+    for (const Fraction& f : parts_) {
+        if (f.den.size() > common.size()) common.resize(f.den.size(), 0);
+        for (std::size_t i = 0; i < f.den.size(); ++i) common[i] = std::max(common[i], f.den[i]);
     }
-    return RationalFunction(std::move(re), std::move(im), std::move(common), &basis);
+    Fraction sum{Polynomial(), Polynomial(), common};
+    Polynomial factor;
+    for (Fraction& f : parts_) {
+        if (lift_factor(f.den, common, *basis_, factor)) lift(f.re, f.im, factor);
+        sum.re += f.re;
+        sum.im += f.im;
+    }
+    parts_.clear();
+    if (!sum.is_zero()) parts_.push_back(std::move(sum));
+    return parts_.empty() ? zero : parts_.front();
+}
+
+void RationalFunction::add_fraction(const Fraction& f) {
+    for (auto it = parts_.begin(); it != parts_.end(); ++it) {
+        if (!same_exponents(it->den, f.den)) continue;
+        it->re += f.re;
+        it->im += f.im;
+        if (it->is_zero()) parts_.erase(it);
+        return;
+    }
+    parts_.push_back(f);
+}
+
+RationalFunction& RationalFunction::operator+=(const RationalFunction& o) {
+    if (!basis_) basis_ = o.basis_;
+    if (this == &o) {
+        const RationalFunction copy = o;
+        for (const Fraction& f : copy.parts_) add_fraction(f);
+    } else {
+        for (const Fraction& f : o.parts_) add_fraction(f);
+    }
+    return *this;
+}
+
+RationalFunction operator+(const RationalFunction& a, const RationalFunction& b) {
+    RationalFunction r = a;
+    r += b;
+    return r;
 }
 
 RationalFunction operator-(const RationalFunction& a) {
     RationalFunction r = a;
-    r.re_.negate();
-    r.im_.negate();
+    for (auto& f : r.parts_) {
+        f.re.negate();
+        f.im.negate();
+    }
     return r;
 }
 
 RationalFunction operator-(const RationalFunction& a, const RationalFunction& b) { return a + (-b); }
 
 RationalFunction operator*(const RationalFunction& a, const RationalFunction& b) {
-    if (a.is_zero() || b.is_zero()) return RationalFunction();
-    std::vector<unsigned> den(std::max(a.den_.size(), b.den_.size()), 0);
+    const RationalFunction::Fraction &x = a.combined(), &y = b.combined();
+    if (x.is_zero() || y.is_zero()) return RationalFunction();
+    std::vector<unsigned> den(std::max(x.den.size(), y.den.size()), 0);
     for (std::size_t i = 0; i < den.size(); ++i)
-        den[i] = (i < a.den_.size() ? a.den_[i] : 0) + (i < b.den_.size() ? b.den_[i] : 0);
-    // (ar + i ai)(br + i bi), skipping the zero parts.
+        den[i] = (i < x.den.size() ? x.den[i] : 0) + (i < y.den.size() ? y.den[i] : 0);
+    // (xr + i xi)(yr + i yi), skipping the zero parts.
     Polynomial re, im;
-    const bool ar = !a.re_.is_zero(), ai = !a.im_.is_zero(), br = !b.re_.is_zero(), bi = !b.im_.is_zero();
-    if (ar && br) re = a.re_ * b.re_;
-    if (ai && bi) re -= a.im_ * b.im_;
-    if (ar && bi) im = a.re_ * b.im_;
-    if (ai && br) im += a.im_ * b.re_;
+    const bool xr = !x.re.is_zero(), xi = !x.im.is_zero(), yr = !y.re.is_zero(), yi = !y.im.is_zero();
+    if (xr && yr) re = x.re * y.re;
+    if (xi && yi) re -= x.im * y.im;
+    if (xr && yi) im = x.re * y.im;
+    if (xi && yr) im += x.im * y.re;
     return RationalFunction(std::move(re), std::move(im), std::move(den), a.basis_ ? a.basis_ : b.basis_);
 }
 
 RationalFunction RationalFunction::conj() const {
     RationalFunction r = *this;
-    r.im_.negate();
+    for (auto& f : r.parts_) f.im.negate();
     return r;
 }
-RationalFunction RationalFunction::real_part() const { return RationalFunction(re_, Polynomial(), den_, basis_); }
-RationalFunction RationalFunction::imag_part() const { return RationalFunction(im_, Polynomial(), den_, basis_); }
+RationalFunction RationalFunction::real_part() const {
+    const Fraction& f = combined();
+    return RationalFunction(f.re, Polynomial(), f.den, basis_);
+}
+RationalFunction RationalFunction::imag_part() const {
+    const Fraction& f = combined();
+    return RationalFunction(f.im, Polynomial(), f.den, basis_);
+}
 
 RationalFunction RationalFunction::times(long number) const {
     RationalFunction r = *this;
     fmpz_t s;
     fmpz_init_set_si(s, number);
-    r.re_.scale(s);
-    r.im_.scale(s);
+    for (auto& f : r.parts_) {
+        f.re.scale(s);
+        f.im.scale(s);
+    }
     fmpz_clear(s);
+    if (number == 0) r.parts_.clear();
     return r;
 }
 
 RationalFunction RationalFunction::times_ik_power(long k, int m) const {
+    const Fraction& f = combined();
     // (ik)^m = k^m i^m
     fmpz_t km;
     fmpz_init(km);
     fmpz_set_si(km, k);
     fmpz_pow_ui(km, km, static_cast<ulong>(m));
-    Polynomial re = re_, im = im_;
+    Polynomial re = f.re, im = f.im;
     re.scale(km);
     im.scale(km);
     fmpz_clear(km);
     switch (m % 4) {
         case 0:
-            return RationalFunction(std::move(re), std::move(im), den_, basis_);
+            return RationalFunction(std::move(re), std::move(im), f.den, basis_);
         case 1:
-            return RationalFunction(std::move(im.negate()), std::move(re), den_, basis_);
+            return RationalFunction(std::move(im.negate()), std::move(re), f.den, basis_);
         case 2:
-            return RationalFunction(std::move(re.negate()), std::move(im.negate()), den_, basis_);
+            return RationalFunction(std::move(re.negate()), std::move(im.negate()), f.den, basis_);
         default:
-            return RationalFunction(std::move(im), std::move(re.negate()), den_, basis_);
+            return RationalFunction(std::move(im), std::move(re.negate()), f.den, basis_);
     }
 }
 
-ex RationalFunction::numerator() const { return basis_ ? Polynomial::to_ex(re_, im_, basis_->variables()) : ex(0); }
+ex RationalFunction::numerator() const {
+    const Fraction& f = combined();
+    return basis_ ? Polynomial::to_ex(f.re, f.im, basis_->variables()) : ex(0);
+}
 
 RationalFunction RationalFunction::canonical() const {
-    if (is_zero()) return RationalFunction();
-    Polynomial re = re_, im = im_, qre, qim;
-    std::vector<unsigned> den = den_;
+    const Fraction& f = combined();
+    if (f.is_zero()) return RationalFunction();
+    Polynomial re = f.re, im = f.im, qre, qim;
+    std::vector<unsigned> den = f.den;
     // The basis factors are real, so re + i im is divisible by one iff both
     // parts are.
     for (std::size_t i = 0; i < den.size(); ++i) {
-        const Polynomial& f = basis_->polynomial_power(i, 1);
-        while (den[i] > 0 && Polynomial::divides(re, f, qre) && Polynomial::divides(im, f, qim)) {
+        const Polynomial& factor = basis_->polynomial_power(i, 1);
+        while (den[i] > 0 && Polynomial::divides(re, factor, qre) && Polynomial::divides(im, factor, qim)) {
             re = std::move(qre);
             im = std::move(qim);
             --den[i];
         }
     }
-    while (!den.empty() && den.back() == 0) den.pop_back();
     return RationalFunction(std::move(re), std::move(im), std::move(den), basis_);
 }
 
 ex RationalFunction::denominator() const {
+    const Fraction& f = combined();
     ex d = 1;
-    for (std::size_t i = 0; i < den_.size(); ++i)
-        if (den_[i] > 0) d *= pow(basis_->factor(i), den_[i]);
+    for (std::size_t i = 0; i < f.den.size(); ++i)
+        if (f.den[i] > 0) d *= pow(basis_->factor(i), f.den[i]);
     return d;
 }
 

@@ -4,6 +4,7 @@
 // closed under +, -, * without any polynomial gcd (see DenominatorBasis);
 // the only normalization is exact division by basis factors, done for
 // each solved coefficient and when a result is reported (canonical()).
+// A sum is kept as its fractions until the value is needed (see parts_).
 // The Gaussian numerator is a pair of real polynomials: most coefficients
 // of the bristle-bot's series are purely real or purely imaginary, so a
 // product is then one real product, and at worst four.
@@ -20,8 +21,7 @@ namespace bristlebot {
 class RationalFunction {
 public:
     RationalFunction() = default;
-    RationalFunction(Polynomial re, Polynomial im, std::vector<unsigned> den, DenominatorBasis* basis)
-        : re_(std::move(re)), im_(std::move(im)), den_(std::move(den)), basis_(basis) {}
+    RationalFunction(Polynomial re, Polynomial im, std::vector<unsigned> den, DenominatorBasis* basis);
     // A rational number.
     RationalFunction(const cln::cl_RA& number, DenominatorBasis* basis);
 
@@ -29,12 +29,12 @@ public:
     // that normal() turns into a ratio of polynomials).
     static RationalFunction from_ex(const GiNaC::ex& e, DenominatorBasis& basis);
 
-    bool is_zero() const { return re_.is_zero() && im_.is_zero(); }
+    bool is_zero() const { return combined().is_zero(); }
     GiNaC::ex numerator() const;
-    const std::vector<unsigned>& denominator_exponents() const { return den_; }
+    const std::vector<unsigned>& denominator_exponents() const { return combined().den; }
     DenominatorBasis* basis() const { return basis_; }
-    const Polynomial& real_numerator() const { return re_; }
-    const Polynomial& imaginary_numerator() const { return im_; }
+    const Polynomial& real_numerator() const { return combined().re; }
+    const Polynomial& imaginary_numerator() const { return combined().im; }
 
     RationalFunction conj() const;
     RationalFunction real_part() const;
@@ -49,15 +49,35 @@ public:
     GiNaC::ex denominator() const;
     GiNaC::ex to_ex() const;
 
+    // Adds o's fractions to this sum: a fraction over a denominator already
+    // present adds to that one's numerator; no lifting happens here.
+    RationalFunction& operator+=(const RationalFunction& o);
     friend RationalFunction operator+(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator-(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator*(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator-(const RationalFunction& a);
 
 private:
-    Polynomial re_, im_;
-    std::vector<unsigned> den_;
+    // (re + i im) / prod_i basis.factor(i)^den[i], den without trailing zeros.
+    struct Fraction {
+        Polynomial re, im;
+        std::vector<unsigned> den;
+        bool is_zero() const { return re.is_zero() && im.is_zero(); }
+    };
+    // The value is the sum of these fractions, at most one per denominator.
+    // They are brought to their common denominator (each numerator lifted
+    // once) only when the value is used otherwise than in a sum: a sum of
+    // many products over different denominators, the engine's commonest
+    // operation, then lifts each distinct denominator once instead of the
+    // running total once per term. Not thread-safe (neither is GiNaC, which
+    // the symbolic ring uses throughout).
+    mutable std::vector<Fraction> parts_;
     DenominatorBasis* basis_ = nullptr;
+
+    // parts_ combined into at most one fraction; returns it (a zero fraction
+    // for the zero function).
+    const Fraction& combined() const;
+    void add_fraction(const Fraction& f);
 };
 
 }  // namespace bristlebot

@@ -1,6 +1,7 @@
 // Coefficient rings for the perturbation engine. Each ring is a policy with
 //   Elem                          the element type (+, -, * as operators),
 //   zero(), is_zero, conj,        static element operations,
+//   accumulate(acc, x)            acc = acc + x (in place where that is cheaper),
 //   add_mul(acc, x, y)            acc = acc + x*y (the product kernels),
 //   add_mul_mirror(s, m, x, y, c) s += x*y, m += c ? x*conj(y) : conj(x)*y,
 //   times_ik_power(x, k, m)       x * (i k)^m, the Fourier image of d^m/dtau^m,
@@ -36,19 +37,29 @@ public:
     using ModelError::ModelError;
 };
 
+namespace detail {
+template <class E>
+void add_to(E& acc, const E& v) {
+    acc = acc + v;
+}
+// In place: a sum of RationalFunctions keeps its fractions apart until used.
+inline void add_to(RationalFunction& acc, const RationalFunction& v) { acc += v; }
+}  // namespace detail
+
 // The ring operations of an exact element type that provides them as its
 // own members (zero by default construction, is_zero, conj, +, *): shared by
-// SymbolicRing and ExactRing.
+// SymbolicRing, ExactRing and TaylorRing.
 template <class E>
 struct ExactElementOps {
     using Elem = E;
     static Elem zero() { return Elem(); }
     static bool is_zero(const Elem& x) { return x.is_zero(); }
     static Elem conj(const Elem& x) { return x.conj(); }
-    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
+    static void accumulate(Elem& acc, const Elem& x) { detail::add_to(acc, x); }
+    static void add_mul(Elem& acc, const Elem& x, const Elem& y) { detail::add_to(acc, x * y); }
     static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
-        sum = sum + x * y;
-        mirror = mirror + (conj_second ? x * y.conj() : x.conj() * y);
+        detail::add_to(sum, x * y);
+        detail::add_to(mirror, conj_second ? x * y.conj() : x.conj() * y);
     }
 };
 
@@ -141,6 +152,7 @@ public:
     static Elem zero() { return 0; }
     static bool is_zero(const Elem& x) { return cln::zerop(x); }
     static Elem conj(const Elem& x) { return cln::conjugate(x); }
+    static void accumulate(Elem& acc, const Elem& x) { acc = acc + x; }
     static void add_mul(Elem& acc, const Elem& x, const Elem& y) { acc = acc + x * y; }
     // x*y and its mirror from the four real products of x = a + ib, y = c + id,
     // each rounded exactly as CLN's complex product would round it:
@@ -185,6 +197,7 @@ public:
     static Elem zero() { return 0.0; }
     static bool is_zero(const Elem& x) { return x.real() == 0.0 && x.imag() == 0.0; }
     static Elem conj(const Elem& x) { return std::conj(x); }
+    static void accumulate(Elem& acc, const Elem& x) { acc += x; }
     // acc += x*y with the textbook product (what operator* computes for
     // finite values), without its NaN-recovery branch in the inner loop.
     static void add_mul(Elem& acc, const Elem& x, const Elem& y) {

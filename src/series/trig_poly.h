@@ -52,7 +52,7 @@ public:
     TrigPoly& operator+=(const TrigPoly& o) {
         if (o.c_.size() > c_.size()) c_.resize(o.c_.size(), Ring::zero());
         for (std::size_t k = 0; k < o.c_.size(); ++k)
-            if (!Ring::is_zero(o.c_[k])) c_[k] = c_[k] + o.c_[k];
+            if (!Ring::is_zero(o.c_[k])) Ring::accumulate(c_[k], o.c_[k]);
         return *this;
     }
 
@@ -102,7 +102,7 @@ public:
             for (; v < nb && ib[v] < p; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[p - ib[v]], x, y[ib[v]], true);
             if (v < nb && ib[v] == p) {
                 Ring::add_mul(c[2 * p], x, y[p]);
-                c[0] = c[0] + Ring::real_part_times2(Ring::conj(x) * y[p]);
+                Ring::accumulate(c[0], Ring::real_part_times2(Ring::conj(x) * y[p]));
                 ++v;
             }
             for (; v < nb; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[ib[v] - p], x, y[ib[v]], false);
