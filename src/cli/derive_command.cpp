@@ -3,6 +3,7 @@
 #include "check/residual_check.h"
 #include "cli/command.h"
 #include "emit/json_writer.h"
+#include "model/canonical_print.h"
 
 #include <iomanip>
 #include <iostream>
@@ -26,23 +27,15 @@ struct DeriveOptions {
     bool yes = false;
 };
 
-// The terms of e's numerator as e is written (a sum, or a product whose one
-// factor that is neither a number nor a negative power is a sum): the
-// engine's coefficients are written over their reduced denominators, so
-// this needs no gcd (numer_denom would recompute them).
+// The terms of e's numerator as written (a sum, or a number times a sum).
 std::size_t numerator_terms(const GiNaC::ex& e) {
-    if (GiNaC::is_a<GiNaC::add>(e)) return e.nops();
-    if (!GiNaC::is_a<GiNaC::mul>(e)) return 1;
+    const GiNaC::ex numerator = written_quotient(e).first;
+    if (GiNaC::is_a<GiNaC::add>(numerator)) return numerator.nops();
+    if (!GiNaC::is_a<GiNaC::mul>(numerator)) return 1;
     GiNaC::ex sum;
     std::size_t factors = 0;
-    for (const GiNaC::ex& f : e) {
-        if (GiNaC::is_a<GiNaC::numeric>(f)) continue;
-        if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
-            GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
-            continue;
-        sum = f;
-        ++factors;
-    }
+    for (const GiNaC::ex& f : numerator)
+        if (!GiNaC::is_a<GiNaC::numeric>(f)) sum = f, ++factors;
     return factors == 1 && GiNaC::is_a<GiNaC::add>(sum) ? sum.nops() : 1;
 }
 

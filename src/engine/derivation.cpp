@@ -1,4 +1,5 @@
 #include "engine/derivation.h"
+#include "model/canonical_print.h"
 #include "series/irrational_constant.h"
 
 #include "series/scoped_digits.h"
@@ -149,26 +150,6 @@ exmap reversal_values(const Derivation& d, const Model& m, const symbol& p, cons
     values.erase(p);
     values[x] = m.reversal()->elimination.subs(values);
     return values;
-}
-
-// A coefficient as RationalFunction::to_ex writes it, numerator times
-// negative whole powers of the basis factors, split there: already reduced,
-// so numer_denom's gcds (most of the cost of this step) are not needed.
-std::pair<ex, ex> written_quotient(const ex& v) {
-    const auto denominator_factor = [](const ex& f) {
-        return is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_integer() &&
-               ex_to<numeric>(f.op(1)).is_negative();
-    };
-    if (denominator_factor(v)) return {1, pow(v.op(0), -v.op(1))};
-    if (!is_a<mul>(v)) return {v, 1};
-    ex numerator = 1, denominator = 1;
-    for (const ex& f : v) {
-        if (denominator_factor(f))
-            denominator *= pow(f.op(0), -f.op(1));
-        else
-            numerator *= f;
-    }
-    return {numerator, denominator};
 }
 
 // Velocity numerators/denominators with the model's relation substituted:

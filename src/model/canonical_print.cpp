@@ -134,6 +134,22 @@ int sum_sign(const ex& a) {
 
 int canonical_sum_sign(const ex& a) { return sum_sign(a); }
 
+std::pair<ex, ex> written_quotient(const ex& e) {
+    const auto denominator_factor = [](const ex& f) {
+        return is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative();
+    };
+    if (denominator_factor(e)) return {1, pow(e.op(0), -e.op(1))};
+    if (!is_a<mul>(e)) return {e, 1};
+    ex numerator = 1, denominator = 1;
+    for (const ex& f : e) {
+        if (denominator_factor(f))
+            denominator *= pow(f.op(0), -f.op(1));
+        else
+            numerator *= f;
+    }
+    return {numerator, denominator};
+}
+
 namespace {
 
 std::string power_string(const ex& base, const ex& expo) {

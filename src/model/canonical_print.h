@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <utility>
 
 namespace bristlebot {
 
@@ -23,5 +24,11 @@ GiNaC::exvector canonical_operands(const GiNaC::ex& e);
 // as a or as -(-a)): +1 or -1, its sign at a fixed generic point. Printers
 // negate a sum of sign -1 and move the sign into the coefficient.
 int canonical_sum_sign(const GiNaC::ex& sum);
+// e split as it is written: the factors of a product with a negative numeric
+// exponent form the denominator, the rest the numerator. For the engine's
+// coefficients (RationalFunction::to_ex: numerator times negative powers of
+// the basis factors, already reduced) this is their quotient, without the
+// gcds numer_denom would compute.
+std::pair<GiNaC::ex, GiNaC::ex> written_quotient(const GiNaC::ex& e);
 
 }  // namespace bristlebot

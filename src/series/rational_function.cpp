@@ -12,8 +12,6 @@ void trim(std::vector<unsigned>& den) {
     while (!den.empty() && den.back() == 0) den.pop_back();
 }
 
-bool same_exponents(const std::vector<unsigned>& a, const std::vector<unsigned>& b) { return a == b; }
-
 // The product of the basis powers that lift denominator d to `common`;
 // false if there are none (d == common).
 bool lift_factor(const std::vector<unsigned>& d, const std::vector<unsigned>& common, DenominatorBasis& basis,
@@ -83,7 +81,7 @@ const RationalFunction::Fraction& RationalFunction::combined() const {
 
 void RationalFunction::add_fraction(const Fraction& f) {
     for (auto it = parts_.begin(); it != parts_.end(); ++it) {
-        if (!same_exponents(it->den, f.den)) continue;
+        if (it->den != f.den) continue;  // both trimmed: equal denominators, equal vectors
         it->re += f.re;
         it->im += f.im;
         if (it->is_zero()) parts_.erase(it);
