@@ -35,6 +35,12 @@ foreach(case residual_point_a residual_point_b exact_values rings_agree parity r
   bristlebot_doctest_case(engine.${case} check_residual ${case})
 endforeach()
 
+add_executable(check_harmonic_growth check/check_harmonic_growth.cpp)
+target_link_libraries(check_harmonic_growth PRIVATE bristlebot_check bristlebot_emit)
+foreach(case growth_rates bound_holds means_only_agree)
+  bristlebot_doctest_case(engine.${case} check_harmonic_growth ${case})
+endforeach()
+
 add_test(NAME cli.errors_help_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:bristlebot>)
 # verify --model, derive --numeric and radius of every gallery model, BRISTLEBOT_DETERMINISM_RUNS runs each (ten; the sanitizer job sets 2), byte for byte.
 add_test(NAME cli.model_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_determinism.sh $<TARGET_FILE:bristlebot> ${BRISTLEBOT_DETERMINISM_RUNS})

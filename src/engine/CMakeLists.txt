@@ -1,4 +1,4 @@
 # Order-by-order expansion of a model; the exact Derivation and derived quantities.
 bristlebot_stage(engine
-  SOURCES expression_graph.cpp derivation.cpp derived_quantities.cpp
+  SOURCES expression_graph.cpp harmonic_growth.cpp derivation.cpp derived_quantities.cpp
   DEPENDS solve)

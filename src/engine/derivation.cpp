@@ -11,6 +11,7 @@
 #include "series/rings.h"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 namespace bristlebot {
@@ -170,6 +171,7 @@ std::vector<std::pair<ex, ex>> velocity_for_reversal(const Derivation& d, const 
     SymbolicRing ring(values);
     ExpressionGraph graph(m);
     PerturbationEngine<SymbolicRing> engine(graph, ring);
+    engine.want_means_only(static_cast<std::size_t>(d.order));  // only the mean velocity is read
     solve_reporting(engine, d.order, "reversal", options);
     const int v = m.function_index(*m.velocity());
     for (int j = 0; j <= d.order; ++j) {
@@ -211,15 +213,31 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
     // products feed every later order). For the bristle-bot the odd orders
     // vanish, nu = 2, and orders above 4 need half the coefficients.
     long leading = -1, valuation = 0;
+    // The precision order i needs, as far as it is known when order j is
+    // solved: before the valuation is known, that of order j bounds it.
+    auto precision_at = [&](long i, long j) {
+        if (leading < 0) return K - j + 1;
+        const long P = K - leading;
+        if (valuation == 0) {
+            const long at = j - leading;
+            return (P - at) / std::max<long>(at, 1) + 1;
+        }
+        return (P - (i - leading)) / valuation + 1;
+    };
+    // Only the means are wanted, and harmonic k of order j reaches them
+    // first at order j + ceil(k/R): it is kept to the precision that order needs.
+    const std::optional<long> rate = engine.want_means_only(static_cast<std::size_t>(K));
+    long solving = 0;
+    engine.on_solved([&](TruncatedSeries& value, std::size_t, std::size_t k) {
+        if (!rate || *rate == 0 || k == 0) return;
+        const long first_use = solving + (static_cast<long>(k) + *rate - 1) / *rate;
+        value.truncate_to(std::max<long>(precision_at(first_use, solving), 1));
+    });
     fmpq_t c;
     fmpq_init(c);
     for (long j = 0; j <= K; ++j) {
-        long precision = K - j + 1;
-        if (leading >= 0) {
-            const long i = j - leading, P = K - leading;
-            precision = (P - i) / (valuation > 0 ? valuation : std::max<long>(i, 1)) + 1;
-        }
-        ring.set_precision(std::max<long>(precision, 2));
+        solving = j;
+        ring.set_precision(std::max<long>(precision_at(j, j), 2));
         engine.solve_to(static_cast<std::size_t>(j));
         const TruncatedSeries& mean = engine.function(v, static_cast<std::size_t>(j))[0];
         if (leading < 0) {

@@ -21,6 +21,7 @@
 
 #include "base/errors.h"
 #include "engine/graph_evaluator.h"
+#include "engine/harmonic_growth.h"
 #include "solve/adjugate.h"
 #include "solve/harmonic_operator.h"
 
@@ -30,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -125,6 +127,21 @@ public:
         while (order_ < static_cast<long>(K)) step();
     }
     long order() const { return order_; }
+
+    // Only the means (harmonic 0) of the functions through order K are
+    // wanted: harmonic k of order j is solved only where k <= R (K - j), R
+    // the model's harmonic growth rate (see harmonic_growth.h), since no
+    // other harmonic reaches a mean through order K. The others stay zero
+    // and the equations are checked at the solved harmonics only. Without a
+    // bound R every harmonic is solved. Returns R.
+    std::optional<long> want_means_only(std::size_t K) {
+        means_rate_ = harmonic_growth_rate(graph_);
+        means_order_ = static_cast<long>(K);
+        return means_rate_;
+    }
+    // Called on every solved value (function, order j, harmonic k) before it
+    // is stored: e.g. to truncate it to the precision its uses need.
+    void on_solved(std::function<void(Elem& value, std::size_t j, std::size_t k)> f) { on_solved_ = std::move(f); }
 
     const Ring& ring() const { return ring_; }
     const ExpressionGraph& graph() const { return graph_; }
@@ -231,6 +248,7 @@ private:
         typename GraphEvaluator<MagnitudeRing>::FunctionSeries magnitude_delta(
             functions_.size(), std::vector<TrigPoly<MagnitudeRing>>(j + 1));
         for (std::size_t k = 0; k < count; ++k) {
+            if (!wanted(j, k)) continue;
             const int kk = static_cast<int>(k);
             const OperatorLayout layout = operator_.layout(kk);
             std::vector<Elem> rhs;
@@ -257,7 +275,11 @@ private:
                 }
                 if (Ring::is_zero(x)) continue;
                 const std::size_t f = static_cast<std::size_t>(layout.columns[c]);
-                const Elem value = Ring::reduce(x * s.inverse_denominator);
+                Elem value = Ring::reduce(x * s.inverse_denominator);
+                if (on_solved_) {
+                    on_solved_(value, j, k);
+                    if (Ring::is_zero(value)) continue;
+                }
                 functions_[f][j].grow_to(k) = functions_[f][j][k] + value;
                 delta[f][j].grow_to(k) = value;
                 if constexpr (floating) {
@@ -304,6 +326,7 @@ private:
         for (std::size_t i = 0; i < graph_.equations().size(); ++i) {
             const Poly& e = equation(i, j);
             for (std::size_t k = 0; k < e.size(); ++k) {
+                if (!wanted(j, k)) continue;
                 const double size = floating ? majorant().coefficient(graph_.equations()[i], j)[k] : 0.0;
                 if (!nonzero(e[k], size)) continue;
                 const std::string at = m.source() + ":" + std::to_string(m.equation_line(i)) + ": ";
@@ -319,12 +342,19 @@ private:
         for (const auto& t : m.tunings()) {
             const Poly& o = output(t.output, j);
             for (std::size_t k = static_cast<std::size_t>(t.min_harmonic); k < o.size(); ++k) {
+                if (!wanted(j, k)) continue;
                 const double size = floating ? majorant().coefficient(graph_.output(t.output), j)[k] : 0.0;
                 if (nonzero(o[k], size))
                     throw InternalError("tuning of " + t.function + " leaves harmonic " + std::to_string(k) + " of " +
                                         t.output + " at order " + std::to_string(j));
             }
         }
+    }
+
+    bool wanted(std::size_t j, std::size_t k) const {
+        if (!means_rate_) return true;
+        return static_cast<long>(j) <= means_order_ &&
+               static_cast<long>(k) <= *means_rate_ * (means_order_ - static_cast<long>(j));
     }
 
     // The order-0 value of a residual as an expression (for messages).
@@ -433,6 +463,9 @@ private:
     std::map<int, Solver> solvers_;
     std::set<int> checked_;
     long order_ = -1;
+    std::optional<long> means_rate_;  // want_means_only: R and K
+    long means_order_ = 0;
+    std::function<void(Elem&, std::size_t, std::size_t)> on_solved_;
 };
 
 }  // namespace bristlebot

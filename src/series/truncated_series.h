@@ -111,6 +111,13 @@ public:
     // coefficient cancelled from B: kept small, the integers of later
     // products stay near the size of the values.
     TruncatedSeries reduced() const;
+    // The same value known only modulo t^n (n >= 1).
+    void truncate_to(long n) {
+        if (n < n_) {
+            n_ = n;
+            truncate();
+        }
+    }
     TruncatedSeries conj() const;
     TruncatedSeries real_part_times2() const;
     TruncatedSeries times_ik_power(long k, int m) const;

@@ -1,0 +1,144 @@
+#include "engine/harmonic_growth.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace bristlebot {
+
+namespace {
+
+// Harmonics of the order-0 coefficient <= zero (when it can be nonzero),
+// and of the order-m coefficient <= rate*m + offset for m >= valuation >= 1
+// (when some order m >= 1 can be nonzero).
+struct Bound {
+    bool has_zero = false, has_positive = false;
+    long zero = 0;
+    long rate = 0, offset = 0, valuation = 1;
+};
+
+long ceil_div(long a, long b) { return a >= 0 ? (a + b - 1) / b : -((-a) / b); }
+
+// The positive-order part of a at rate r >= a.rate: for m >= v,
+// q*m + o <= r*m + (o - (r - q)*v).
+long offset_at_rate(const Bound& a, long r) { return a.offset - (r - a.rate) * a.valuation; }
+
+// The larger of two positive-order bounds.
+void join(Bound& into, long rate, long offset, long valuation) {
+    if (!into.has_positive) {
+        into.has_positive = true;
+        into.rate = rate, into.offset = offset, into.valuation = valuation;
+        return;
+    }
+    const long r = std::max(into.rate, rate);
+    Bound other;
+    other.rate = rate, other.offset = offset, other.valuation = valuation;
+    into.offset = std::max(offset_at_rate(into, r), offset_at_rate(other, r));
+    into.rate = r;
+    into.valuation = std::min(into.valuation, valuation);
+}
+
+std::vector<Bound> node_bounds(const ExpressionGraph& graph, long R) {
+    const auto& nodes = graph.nodes();
+    std::vector<Bound> bound(nodes.size());
+    auto of = [&](int i) { return bound[static_cast<std::size_t>(i)]; };
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const GraphNode& n = nodes[i];
+        Bound& b = bound[i];
+        switch (n.op) {
+            case NodeOp::Constant:
+                b.has_zero = true;
+                break;
+            case NodeOp::Small:
+                join(b, 0, 0, 1);
+                break;
+            case NodeOp::Harmonic:
+                b.has_zero = true;
+                b.zero = n.harmonic;
+                break;
+            case NodeOp::Function:
+                b.has_zero = true;
+                join(b, R, 0, 1);
+                break;
+            case NodeOp::Add:
+                for (int a : n.args) {
+                    const Bound t = of(a);
+                    if (t.has_zero) b.zero = b.has_zero ? std::max(b.zero, t.zero) : t.zero, b.has_zero = true;
+                    if (t.has_positive) join(b, t.rate, t.offset, t.valuation);
+                }
+                break;
+            case NodeOp::Scale:
+                b = of(n.args[0]);
+                break;
+            case NodeOp::Mul: {
+                // Order m of x*y: x_0 y_m + x_m y_0 + sum of x_i y_(m-i), i, m-i >= 1.
+                const Bound x = of(n.args[0]), y = of(n.args[1]);
+                if (x.has_zero && y.has_zero) b.has_zero = true, b.zero = x.zero + y.zero;
+                if (x.has_zero && y.has_positive) join(b, y.rate, y.offset + x.zero, y.valuation);
+                if (y.has_zero && x.has_positive) join(b, x.rate, x.offset + y.zero, x.valuation);
+                if (x.has_positive && y.has_positive) {
+                    const long r = std::max(x.rate, y.rate);
+                    join(b, r, offset_at_rate(x, r) + offset_at_rate(y, r), x.valuation + y.valuation);
+                }
+                break;
+            }
+            case NodeOp::SmallPart:
+                b = of(n.args[0]);
+                b.has_zero = false;
+                break;
+            case NodeOp::Sin:
+            case NodeOp::Cos:
+            case NodeOp::Exp:
+            case NodeOp::Log1p:
+            case NodeOp::Pow1p: {
+                // Order 0: a constant. Order m >= 1: products s_(m_1) ... s_(m_n)
+                // with sum m_i = m and n <= m/v (v the argument's valuation),
+                // whose harmonics add: <= r*m + n*offset.
+                const Bound s = of(n.args[0]);
+                b.has_zero = true;
+                if (s.has_positive) {
+                    if (s.offset > 0)
+                        join(b, s.rate + ceil_div(s.offset, s.valuation), 0, s.valuation);
+                    else
+                        join(b, s.rate, s.offset, s.valuation);
+                }
+                break;
+            }
+        }
+    }
+    return bound;
+}
+
+// The rate of a root for m >= 1, r*m + o <= (r + ceil(o/v))*m for m >= v.
+long root_rate(const Bound& b) {
+    if (!b.has_positive) return 0;
+    return b.rate + std::max<long>(0, ceil_div(b.offset, b.valuation));
+}
+
+}  // namespace
+
+std::optional<long> harmonic_growth_rate(const ExpressionGraph& graph) {
+    const Model& m = graph.model();
+    std::vector<int> roots = graph.equations();
+    for (std::size_t f = 0; f < m.functions().size(); ++f)
+        if (graph.ansatz(static_cast<int>(f)) >= 0) roots.push_back(graph.ansatz(static_cast<int>(f)));
+    for (const auto& t : m.tunings()) roots.push_back(graph.output(t.output));
+    // R only grows. It stops at a fixed point (within a few steps: a root's
+    // rate is like max(R + c_i, d_i) over its terms), or never when some
+    // term has c_i > 0: then there is no bound.
+    long R = 0;
+    for (int step = 0; step < 64; ++step) {
+        const std::vector<Bound> bound = node_bounds(graph, R);
+        long next = R;
+        for (int r : roots) {
+            const Bound& b = bound[static_cast<std::size_t>(r)];
+            // tau at order 0: the harmonic balance of the zero-order operator does not apply.
+            if (b.has_zero && b.zero > 0) return std::nullopt;
+            next = std::max(next, root_rate(b));
+        }
+        if (next == R) return R;
+        R = next;
+    }
+    return std::nullopt;
+}
+
+}  // namespace bristlebot
