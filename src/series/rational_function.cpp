@@ -134,6 +134,30 @@ RationalFunction operator*(const RationalFunction& a, const RationalFunction& b)
     return RationalFunction(std::move(re), std::move(im), std::move(den), a.basis_ ? a.basis_ : b.basis_);
 }
 
+std::pair<RationalFunction, RationalFunction> RationalFunction::product_and_mirror(const RationalFunction& a,
+                                                                                   const RationalFunction& b,
+                                                                                   bool conj_second) {
+    const Fraction &x = a.combined(), &y = b.combined();
+    if (x.is_zero() || y.is_zero()) return {RationalFunction(), RationalFunction()};
+    std::vector<unsigned> den(std::max(x.den.size(), y.den.size()), 0);
+    for (std::size_t i = 0; i < den.size(); ++i)
+        den[i] = (i < x.den.size() ? x.den[i] : 0) + (i < y.den.size() ? y.den[i] : 0);
+    const bool xr = !x.re.is_zero(), xi = !x.im.is_zero(), yr = !y.re.is_zero(), yi = !y.im.is_zero();
+    Polynomial ac, bd, ad, bc;
+    if (xr && yr) ac = x.re * y.re;
+    if (xi && yi) bd = x.im * y.im;
+    if (xr && yi) ad = x.re * y.im;
+    if (xi && yr) bc = x.im * y.re;
+    // product (ac - bd) + i(ad + bc); mirror (ac + bd) + i(bc - ad) or (ac + bd) + i(ad - bc)
+    Polynomial re = ac, im = ad, mirror_re = std::move(ac), mirror_im = conj_second ? bc : ad;
+    if (xi && yi) re -= bd, mirror_re += bd;
+    if (xi && yr) im += bc;
+    if (conj_second ? xr && yi : xi && yr) mirror_im -= conj_second ? ad : bc;
+    DenominatorBasis* basis = a.basis_ ? a.basis_ : b.basis_;
+    RationalFunction mirror(std::move(mirror_re), std::move(mirror_im), den, basis);
+    return {RationalFunction(std::move(re), std::move(im), std::move(den), basis), std::move(mirror)};
+}
+
 RationalFunction RationalFunction::conj() const {
     RationalFunction r = *this;
     for (auto& f : r.parts_) f.im.negate();

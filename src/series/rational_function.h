@@ -14,6 +14,7 @@
 
 #include <ginac/ginac.h>
 
+#include <utility>
 #include <vector>
 
 namespace bristlebot {
@@ -55,6 +56,11 @@ public:
     friend RationalFunction operator+(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator-(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator*(const RationalFunction& a, const RationalFunction& b);
+    // x*y and its mirror, x*conj(y) (conj_second) or conj(x)*y, from the
+    // same (at most four) real products; see ScaledGaussian.
+    static std::pair<RationalFunction, RationalFunction> product_and_mirror(const RationalFunction& x,
+                                                                            const RationalFunction& y,
+                                                                            bool conj_second);
     friend RationalFunction operator-(const RationalFunction& a);
 
 private:

@@ -58,8 +58,9 @@ struct ExactElementOps {
     static void accumulate(Elem& acc, const Elem& x) { detail::add_to(acc, x); }
     static void add_mul(Elem& acc, const Elem& x, const Elem& y) { detail::add_to(acc, x * y); }
     static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
-        detail::add_to(sum, x * y);
-        detail::add_to(mirror, conj_second ? x * y.conj() : x.conj() * y);
+        auto [product, mirrored] = Elem::product_and_mirror(x, y, conj_second);
+        detail::add_to(sum, product);
+        detail::add_to(mirror, mirrored);
     }
 };
 

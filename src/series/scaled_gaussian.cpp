@@ -87,13 +87,29 @@ ScaledGaussian operator-(const ScaledGaussian& a, const ScaledGaussian& b) {
     return a + ScaledGaussian(-b.re_, -b.im_, b.den_, b.basis_);
 }
 
+namespace {
+std::vector<unsigned> product_denominator(const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
+    std::vector<unsigned> den(std::max(a.size(), b.size()), 0);
+    for (std::size_t i = 0; i < den.size(); ++i) den[i] = (i < a.size() ? a[i] : 0) + (i < b.size() ? b[i] : 0);
+    return den;
+}
+}  // namespace
+
 ScaledGaussian operator*(const ScaledGaussian& a, const ScaledGaussian& b) {
     if (a.is_zero() || b.is_zero()) return ScaledGaussian();
-    std::vector<unsigned> den(std::max(a.den_.size(), b.den_.size()), 0);
-    for (std::size_t i = 0; i < den.size(); ++i)
-        den[i] = (i < a.den_.size() ? a.den_[i] : 0) + (i < b.den_.size() ? b.den_[i] : 0);
-    return ScaledGaussian(a.re_ * b.re_ - a.im_ * b.im_, a.re_ * b.im_ + a.im_ * b.re_, std::move(den),
-                          a.basis_ ? a.basis_ : b.basis_);
+    return ScaledGaussian(a.re_ * b.re_ - a.im_ * b.im_, a.re_ * b.im_ + a.im_ * b.re_,
+                          product_denominator(a.den_, b.den_), a.basis_ ? a.basis_ : b.basis_);
+}
+
+std::pair<ScaledGaussian, ScaledGaussian> ScaledGaussian::product_and_mirror(const ScaledGaussian& x,
+                                                                             const ScaledGaussian& y,
+                                                                             bool conj_second) {
+    if (x.is_zero() || y.is_zero()) return {ScaledGaussian(), ScaledGaussian()};
+    const cln::cl_I ac = x.re_ * y.re_, bd = x.im_ * y.im_, ad = x.re_ * y.im_, bc = x.im_ * y.re_;
+    std::vector<unsigned> den = product_denominator(x.den_, y.den_);
+    IntegerBasis* basis = x.basis_ ? x.basis_ : y.basis_;
+    ScaledGaussian mirror(ac + bd, conj_second ? bc - ad : ad - bc, den, basis);
+    return {ScaledGaussian(ac - bd, ad + bc, std::move(den), basis), std::move(mirror)};
 }
 
 }  // namespace bristlebot

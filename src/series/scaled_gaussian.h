@@ -15,6 +15,7 @@
 
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace bristlebot {
@@ -52,6 +53,11 @@ public:
     friend ScaledGaussian operator+(const ScaledGaussian& a, const ScaledGaussian& b);
     friend ScaledGaussian operator-(const ScaledGaussian& a, const ScaledGaussian& b);
     friend ScaledGaussian operator*(const ScaledGaussian& a, const ScaledGaussian& b);
+    // x*y and its mirror, x*conj(y) (conj_second) or conj(x)*y, from the
+    // same four real products: (a + ib)(c + id) = (ac - bd) + i(ad + bc),
+    // (a + ib)(c - id) = (ac + bd) + i(bc - ad), (a - ib)(c + id) = (ac + bd) + i(ad - bc).
+    static std::pair<ScaledGaussian, ScaledGaussian> product_and_mirror(const ScaledGaussian& x,
+                                                                        const ScaledGaussian& y, bool conj_second);
 
 private:
     cln::cl_I re_, im_;

@@ -322,45 +322,80 @@ TruncatedSeries operator-(const TruncatedSeries& a, const TruncatedSeries& b) {
     return a.sum(b, true);
 }
 
-TruncatedSeries operator*(const TruncatedSeries& a_in, const TruncatedSeries& b_in) {
-    if (a_in.is_zero() || b_in.is_zero()) return TruncatedSeries();
-    TruncatedSeries r;
-    r.precision_ = a_in.precision_ ? a_in.precision_ : b_in.precision_;
-    r.n_ = std::min({a_in.n_, b_in.n_, r.precision_->current});
-    r.den_.assign(std::max(a_in.den_.size(), b_in.den_.size()), 0);
-    for (std::size_t i = 0; i < r.den_.size(); ++i)
-        r.den_[i] = (i < a_in.den_.size() ? a_in.den_[i] : 0) + (i < b_in.den_.size() ? b_in.den_[i] : 0);
+void TruncatedSeries::shape_product(const TruncatedSeries& a_in, const TruncatedSeries& b_in, TruncatedSeries& a_copy,
+                                    TruncatedSeries& b_copy, const TruncatedSeries*& a, const TruncatedSeries*& b) {
+    precision_ = a_in.precision_ ? a_in.precision_ : b_in.precision_;
+    n_ = std::min({a_in.n_, b_in.n_, precision_->current});
+    den_.assign(std::max(a_in.den_.size(), b_in.den_.size()), 0);
+    for (std::size_t i = 0; i < den_.size(); ++i)
+        den_[i] = (i < a_in.den_.size() ? a_in.den_[i] : 0) + (i < b_in.den_.size() ? b_in.den_[i] : 0);
     // Both factors over the common scale (copies only when a scale differs).
-    r.scale_ = largest(a_in.scale_, b_in.scale_);
-    TruncatedSeries a_scaled, b_scaled;
-    auto to_common_scale = [&](const TruncatedSeries& x, TruncatedSeries& copy) -> const TruncatedSeries& {
+    scale_ = largest(a_in.scale_, b_in.scale_);
+    auto to_common_scale = [&](const TruncatedSeries& x, TruncatedSeries& copy) -> const TruncatedSeries* {
         fmpz_t s;
         fmpz_init(s);
-        const bool differs = ratio(s, r.scale_, x.scale_, *r.precision_);
+        const bool differs = ratio(s, scale_, x.scale_, *precision_);
         if (differs) {
-            copy = x;
-            fmpz_poly_truncate(copy.re_, r.n_);
-            fmpz_poly_truncate(copy.im_, r.n_);
+            fmpz_poly_set_trunc(copy.re_, x.re_, n_);
+            fmpz_poly_set_trunc(copy.im_, x.im_, n_);
             rescale(copy.re_, s);
             rescale(copy.im_, s);
         }
         fmpz_clear(s);
-        return differs ? copy : x;
+        return differs ? &copy : &x;
     };
-    const TruncatedSeries& a = to_common_scale(a_in, a_scaled);
-    const TruncatedSeries& b = to_common_scale(b_in, b_scaled);
+    a = to_common_scale(a_in, a_copy);
+    b = to_common_scale(b_in, b_copy);
+}
+
+TruncatedSeries operator*(const TruncatedSeries& a_in, const TruncatedSeries& b_in) {
+    if (a_in.is_zero() || b_in.is_zero()) return TruncatedSeries();
+    TruncatedSeries r, a_copy, b_copy;
+    const TruncatedSeries *a, *b;
+    r.shape_product(a_in, b_in, a_copy, b_copy, a, b);
     const long n = r.n_;
-    const bool ar = !fmpz_poly_is_zero(a.re_), ai = !fmpz_poly_is_zero(a.im_);
-    const bool br = !fmpz_poly_is_zero(b.re_), bi = !fmpz_poly_is_zero(b.im_);
+    const bool ar = !fmpz_poly_is_zero(a->re_), ai = !fmpz_poly_is_zero(a->im_);
+    const bool br = !fmpz_poly_is_zero(b->re_), bi = !fmpz_poly_is_zero(b->im_);
     fmpz_poly_t t;
     fmpz_poly_init(t);
-    if (ar && br) fmpz_poly_mullow(r.re_, a.re_, b.re_, n);
-    if (ai && bi) fmpz_poly_mullow(t, a.im_, b.im_, n), fmpz_poly_sub(r.re_, r.re_, t);
-    if (ar && bi) fmpz_poly_mullow(r.im_, a.re_, b.im_, n);
-    if (ai && br) fmpz_poly_mullow(t, a.im_, b.re_, n), fmpz_poly_add(r.im_, r.im_, t);
+    if (ar && br) fmpz_poly_mullow(r.re_, a->re_, b->re_, n);
+    if (ai && bi) fmpz_poly_mullow(t, a->im_, b->im_, n), fmpz_poly_sub(r.re_, r.re_, t);
+    if (ar && bi) fmpz_poly_mullow(r.im_, a->re_, b->im_, n);
+    if (ai && br) fmpz_poly_mullow(t, a->im_, b->re_, n), fmpz_poly_add(r.im_, r.im_, t);
     fmpz_poly_clear(t);
     if (r.is_zero()) return TruncatedSeries();
     return r;
+}
+
+std::pair<TruncatedSeries, TruncatedSeries> TruncatedSeries::product_and_mirror(const TruncatedSeries& x_in,
+                                                                                const TruncatedSeries& y_in,
+                                                                                bool conj_second) {
+    if (x_in.is_zero() || y_in.is_zero()) return {TruncatedSeries(), TruncatedSeries()};
+    TruncatedSeries r, x_copy, y_copy;
+    const TruncatedSeries *x, *y;
+    r.shape_product(x_in, y_in, x_copy, y_copy, x, y);
+    TruncatedSeries m = r;  // the same shape, zero numerators
+    const long n = r.n_;
+    fmpz_poly_t ac, bd, ad, bc;
+    fmpz_poly_init(ac), fmpz_poly_init(bd), fmpz_poly_init(ad), fmpz_poly_init(bc);
+    const bool xr = !fmpz_poly_is_zero(x->re_), xi = !fmpz_poly_is_zero(x->im_);
+    const bool yr = !fmpz_poly_is_zero(y->re_), yi = !fmpz_poly_is_zero(y->im_);
+    if (xr && yr) fmpz_poly_mullow(ac, x->re_, y->re_, n);
+    if (xi && yi) fmpz_poly_mullow(bd, x->im_, y->im_, n);
+    if (xr && yi) fmpz_poly_mullow(ad, x->re_, y->im_, n);
+    if (xi && yr) fmpz_poly_mullow(bc, x->im_, y->re_, n);
+    // product (ac - bd) + i(ad + bc); mirror (ac + bd) + i(bc - ad) or (ac + bd) + i(ad - bc)
+    fmpz_poly_sub(r.re_, ac, bd);
+    fmpz_poly_add(r.im_, ad, bc);
+    fmpz_poly_add(m.re_, ac, bd);
+    if (conj_second)
+        fmpz_poly_sub(m.im_, bc, ad);
+    else
+        fmpz_poly_sub(m.im_, ad, bc);
+    fmpz_poly_clear(ac), fmpz_poly_clear(bd), fmpz_poly_clear(ad), fmpz_poly_clear(bc);
+    if (r.is_zero()) r = TruncatedSeries();
+    if (m.is_zero()) m = TruncatedSeries();
+    return {std::move(r), std::move(m)};
 }
 
 }  // namespace bristlebot

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace bristlebot {
@@ -125,6 +126,10 @@ public:
     friend TruncatedSeries operator+(const TruncatedSeries& a, const TruncatedSeries& b);
     friend TruncatedSeries operator-(const TruncatedSeries& a, const TruncatedSeries& b);
     friend TruncatedSeries operator*(const TruncatedSeries& a, const TruncatedSeries& b);
+    // x*y and its mirror, x*conj(y) (conj_second) or conj(x)*y, from the
+    // same four real products; see ScaledGaussian.
+    static std::pair<TruncatedSeries, TruncatedSeries> product_and_mirror(const TruncatedSeries& x,
+                                                                          const TruncatedSeries& y, bool conj_second);
 
 private:
     void init() {
@@ -145,6 +150,10 @@ private:
     void lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, fmpz_poly_t re,
                 fmpz_poly_t im) const;
     TruncatedSeries sum(const TruncatedSeries& b, bool subtract) const;
+    // The shape of a*b (precision, denominator, common scale) in *this, and
+    // a, b over that scale: themselves, or rescaled copies kept in the copies.
+    void shape_product(const TruncatedSeries& a, const TruncatedSeries& b, TruncatedSeries& a_copy,
+                       TruncatedSeries& b_copy, const TruncatedSeries*& a_scaled, const TruncatedSeries*& b_scaled);
 
     fmpz_poly_t re_, im_;
     std::vector<unsigned> den_, scale_;
