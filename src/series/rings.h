@@ -44,6 +44,8 @@ void add_to(E& acc, const E& v) {
 }
 // In place: a sum of RationalFunctions keeps its fractions apart until used.
 inline void add_to(RationalFunction& acc, const RationalFunction& v) { acc += v; }
+// In place: no copy of the running total.
+inline void add_to(TruncatedSeries& acc, const TruncatedSeries& v) { acc += v; }
 }  // namespace detail
 
 // The ring operations of an exact element type that provides them as its

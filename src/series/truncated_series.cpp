@@ -264,10 +264,10 @@ void rescale(fmpz_poly_t p, const fmpz_t r) {
 }
 }  // namespace
 
-void TruncatedSeries::lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, fmpz_poly_t re,
-                             fmpz_poly_t im) const {
-    fmpz_poly_set(re, re_);
-    fmpz_poly_set(im, im_);
+void TruncatedSeries::lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, long n,
+                             fmpz_poly_t re, fmpz_poly_t im) const {
+    fmpz_poly_set_trunc(re, re_, n);
+    fmpz_poly_set_trunc(im, im_, n);
     fmpz_t s;
     fmpz_init(s);
     if (ratio(s, scale, scale_, *precision_)) {
@@ -291,8 +291,8 @@ TruncatedSeries TruncatedSeries::sum(const TruncatedSeries& b, bool subtract) co
     fmpz_poly_t bre, bim;
     fmpz_poly_init(bre);
     fmpz_poly_init(bim);
-    lifted(r.den_, r.scale_, r.re_, r.im_);
-    b.lifted(r.den_, r.scale_, bre, bim);
+    lifted(r.den_, r.scale_, r.n_, r.re_, r.im_);
+    b.lifted(r.den_, r.scale_, r.n_, bre, bim);
     if (subtract) {
         fmpz_poly_sub(r.re_, r.re_, bre);
         fmpz_poly_sub(r.im_, r.im_, bim);
@@ -305,6 +305,39 @@ TruncatedSeries TruncatedSeries::sum(const TruncatedSeries& b, bool subtract) co
     r.truncate();
     if (r.is_zero()) return TruncatedSeries();
     return r;
+}
+
+TruncatedSeries& TruncatedSeries::operator+=(const TruncatedSeries& b) {
+    if (b.is_zero()) return *this;
+    if (is_zero()) return *this = b;
+    n_ = std::min(n_, b.n_);
+    if (!precision_) precision_ = b.precision_;
+    truncate();
+    const std::vector<unsigned> den = largest(den_, b.den_), scale = largest(scale_, b.scale_);
+    fmpz_t s;
+    fmpz_init(s);
+    if (ratio(s, scale, scale_, *precision_)) rescale(re_, s), rescale(im_, s);
+    if (ratio(s, den, den_, *precision_))
+        fmpz_poly_scalar_mul_fmpz(re_, re_, s), fmpz_poly_scalar_mul_fmpz(im_, im_, s);
+    fmpz_clear(s);
+    den_ = den;
+    scale_ = scale;
+    if (b.den_ == den_ && b.scale_ == scale_) {
+        fmpz_poly_add(re_, re_, b.re_);
+        fmpz_poly_add(im_, im_, b.im_);
+    } else {
+        fmpz_poly_t bre, bim;
+        fmpz_poly_init(bre);
+        fmpz_poly_init(bim);
+        b.lifted(den_, scale_, n_, bre, bim);
+        fmpz_poly_add(re_, re_, bre);
+        fmpz_poly_add(im_, im_, bim);
+        fmpz_poly_clear(bre);
+        fmpz_poly_clear(bim);
+    }
+    truncate();
+    if (is_zero()) *this = TruncatedSeries();
+    return *this;
 }
 
 TruncatedSeries operator+(const TruncatedSeries& a, const TruncatedSeries& b) {

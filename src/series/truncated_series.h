@@ -123,6 +123,8 @@ public:
     TruncatedSeries real_part_times2() const;
     TruncatedSeries times_ik_power(long k, int m) const;
 
+    // In place: the running sums of the Cauchy products, without copying the total.
+    TruncatedSeries& operator+=(const TruncatedSeries& b);
     friend TruncatedSeries operator+(const TruncatedSeries& a, const TruncatedSeries& b);
     friend TruncatedSeries operator-(const TruncatedSeries& a, const TruncatedSeries& b);
     friend TruncatedSeries operator*(const TruncatedSeries& a, const TruncatedSeries& b);
@@ -146,8 +148,8 @@ private:
     }
     void coefficient(fmpq_t out, const fmpz_poly_t part, long q) const;
     // Numerator parts over the denominators B' S'^q given by `den` (>= den_)
-    // and `scale` (>= scale_).
-    void lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, fmpz_poly_t re,
+    // and `scale` (>= scale_), modulo t^n.
+    void lifted(const std::vector<unsigned>& den, const std::vector<unsigned>& scale, long n, fmpz_poly_t re,
                 fmpz_poly_t im) const;
     TruncatedSeries sum(const TruncatedSeries& b, bool subtract) const;
     // The shape of a*b (precision, denominator, common scale) in *this, and
