@@ -37,20 +37,29 @@ HarmonicList harmonics(const Ring& ring, const TrigPoly<Ring>& p) {
     return out;
 }
 
+// Every function's and output's coefficients, kept in the ring (with a copy
+// of the ring, which owns their denominator basis) and converted to GiNaC
+// when the table is first read.
 template <class Ring>
 void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
     const Model& m = *d.model;
     const std::size_t K = static_cast<std::size_t>(d.order);
+    auto kept = std::make_shared<std::vector<std::pair<std::string, std::vector<TrigPoly<Ring>>>>>();
     for (std::size_t f = 0; f < m.functions().size(); ++f) {
-        d.series_names.push_back(m.functions()[f].name);
-        auto& list = d.series[m.functions()[f].name];
-        for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.function(f, j)));
+        kept->emplace_back(m.functions()[f].name, std::vector<TrigPoly<Ring>>());
+        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.function(f, j));
     }
     for (const auto& o : m.outputs()) {
-        d.series_names.push_back(o.name);
-        auto& list = d.series[o.name];
-        for (std::size_t j = 0; j <= K; ++j) list.push_back(harmonics(engine.ring(), engine.output(o.name, j)));
+        kept->emplace_back(o.name, std::vector<TrigPoly<Ring>>());
+        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.output(o.name, j));
     }
+    for (const auto& [name, orders] : *kept) d.series_names.push_back(name);
+    d.series.fill_on_first_read([kept, ring = engine.ring()](SeriesTable::Map& table) {
+        for (const auto& [name, orders] : *kept) {
+            auto& list = table[name];
+            for (const auto& p : orders) list.push_back(harmonics(ring, p));
+        }
+    });
 }
 
 // The forcing's first-harmonic amplitude r0 = (2/scale)|X_1(small)| and the

@@ -38,6 +38,38 @@ struct DerivationOptions {
     std::function<void(const char* stage, int j, int K)> progress;
 };
 
+// Function and output name -> its coefficient of small^j, j = 0..K. The
+// table is converted to GiNaC on its first read: that conversion costs more
+// than everything a summary prints (which reads none of it), 39% of a
+// symbolic order-6 run.
+class SeriesTable {
+public:
+    using Map = std::map<std::string, std::vector<HarmonicList>>;
+    // What fills the table, run on the first read (by every copy that is
+    // read before it is filled).
+    void fill_on_first_read(std::function<void(Map&)> fill) {
+        map_.clear();
+        pending_ = std::move(fill);
+    }
+    const Map& map() const {
+        if (pending_) {
+            const auto fill = std::move(pending_);
+            pending_ = nullptr;
+            fill(map_);
+        }
+        return map_;
+    }
+    const std::vector<HarmonicList>& at(const std::string& name) const { return map().at(name); }
+    std::size_t count(const std::string& name) const { return map().count(name); }
+    Map::const_iterator find(const std::string& name) const { return map().find(name); }
+    Map::const_iterator begin() const { return map().begin(); }
+    Map::const_iterator end() const { return map().end(); }
+
+private:
+    mutable Map map_;
+    mutable std::function<void(Map&)> pending_;
+};
+
 struct Derivation {
     std::shared_ptr<const Model> model;
     ParameterPoint point;
@@ -45,7 +77,7 @@ struct Derivation {
     std::string ring;  // which coefficient ring ran
     // Function and output name -> per order j = 0..K.
     std::vector<std::string> series_names;
-    std::map<std::string, std::vector<HarmonicList>> series;
+    SeriesTable series;
     std::vector<GiNaC::ex> mean_velocity;      // mean of velocity_j, j = 0..K
     std::vector<GiNaC::ex> forcing_amplitude;  // r_j, j = 0..K
     std::vector<GiNaC::ex> eta_of_r0;          // coefficient of r0^j in eta(r0)
