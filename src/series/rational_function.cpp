@@ -118,9 +118,60 @@ RationalFunction operator-(const RationalFunction& a) {
 
 RationalFunction operator-(const RationalFunction& a, const RationalFunction& b) { return a + (-b); }
 
+bool RationalFunction::rational_value(fmpq_t out) const {
+    if (parts_.size() != 1 || !parts_[0].den.empty() || !parts_[0].im.is_zero()) return false;
+    if (!fmpq_mpoly_is_fmpq(parts_[0].re.get(), Polynomial::ctx())) return false;
+    fmpq_mpoly_get_fmpq(out, parts_[0].re.get(), Polynomial::ctx());
+    return true;
+}
+
+RationalFunction RationalFunction::times(const fmpq_t number) const {
+    RationalFunction r = *this;
+    for (auto& f : r.parts_) {
+        f.re.scale(number);
+        f.im.scale(number);
+    }
+    if (fmpq_is_zero(number)) r.parts_.clear();
+    return r;
+}
+
 RationalFunction operator*(const RationalFunction& a, const RationalFunction& b) {
+    {
+        // A rational number (the constants of the model's derivatives and of
+        // the series recurrences) scales each fraction: no product, no lifting.
+        fmpq_t q;
+        fmpq_init(q);
+        const bool a_rational = a.rational_value(q), b_rational = !a_rational && b.rational_value(q);
+        RationalFunction r;
+        if (a_rational || b_rational) r = (a_rational ? b : a).times(q);
+        fmpq_clear(q);
+        if (a_rational || b_rational) return r;
+    }
+    DenominatorBasis* basis = a.basis_ ? a.basis_ : b.basis_;
+    // A sum times one fraction: each of its fractions times that one, their
+    // denominators kept apart (the lifting to a common one is deferred to
+    // where the value is used otherwise; the products are no larger).
+    if (a.parts_.size() == 1 || b.parts_.size() == 1) {
+        const RationalFunction& single = a.parts_.size() == 1 ? a : b;
+        const RationalFunction& sum = a.parts_.size() == 1 ? b : a;
+        RationalFunction r;
+        r.basis_ = basis;
+        for (const RationalFunction::Fraction& f : sum.parts_) {
+            RationalFunction::Fraction p = RationalFunction::fraction_product(f, single.parts_.front());
+            if (!p.is_zero()) r.parts_.push_back(std::move(p));
+        }
+        return r;
+    }
     const RationalFunction::Fraction &x = a.combined(), &y = b.combined();
     if (x.is_zero() || y.is_zero()) return RationalFunction();
+    RationalFunction r;
+    r.basis_ = basis;
+    RationalFunction::Fraction p = RationalFunction::fraction_product(x, y);
+    if (!p.is_zero()) r.parts_.push_back(std::move(p));
+    return r;
+}
+
+RationalFunction::Fraction RationalFunction::fraction_product(const Fraction& x, const Fraction& y) {
     std::vector<unsigned> den(std::max(x.den.size(), y.den.size()), 0);
     for (std::size_t i = 0; i < den.size(); ++i)
         den[i] = (i < x.den.size() ? x.den[i] : 0) + (i < y.den.size() ? y.den[i] : 0);
@@ -131,7 +182,8 @@ RationalFunction operator*(const RationalFunction& a, const RationalFunction& b)
     if (xi && yi) re -= x.im * y.im;
     if (xr && yi) im = x.re * y.im;
     if (xi && yr) im += x.im * y.re;
-    return RationalFunction(std::move(re), std::move(im), std::move(den), a.basis_ ? a.basis_ : b.basis_);
+    trim(den);
+    return Fraction{std::move(re), std::move(im), std::move(den)};
 }
 
 std::pair<RationalFunction, RationalFunction> RationalFunction::product_and_mirror(const RationalFunction& a,
