@@ -1,115 +1,167 @@
 #include "series/scaled_gaussian.h"
+#include "series/polynomial.h"
 
+#include <cln/rational.h>
 #include <cln/real.h>
 
 #include <algorithm>
 
 namespace bristlebot {
 
-std::size_t IntegerBasis::index_of(const cln::cl_I& f) {
-    for (std::size_t i = 0; i < factors_.size(); ++i)
-        if (factors_[i] == f) return i;
-    factors_.push_back(f);
-    powers_.push_back({1, f});
-    return factors_.size() - 1;
-}
-
-std::vector<unsigned> IntegerBasis::factorize(const cln::cl_I& q_in) {
-    std::vector<unsigned> e;
-    cln::cl_I q = q_in;
-    auto add = [&](const cln::cl_I& f) {
-        const std::size_t i = index_of(f);
-        if (e.size() <= i) e.resize(i + 1, 0);
-        ++e[i];
-    };
-    for (long p = 2; p < 200 && q > 1; ++p) {
-        while (cln::zerop(cln::mod(q, p))) {
-            add(p);
-            q = cln::exquo(q, p);
-        }
-    }
-    if (q > 1) add(q);
-    return e;
-}
-
-const cln::cl_I& IntegerBasis::power(std::size_t i, unsigned e) {
-    auto& pw = powers_[i];
-    while (pw.size() <= e) pw.push_back(pw.back() * factors_[i]);
-    return pw[e];
-}
-
 ScaledGaussian ScaledGaussian::from_number(const cln::cl_N& z, IntegerBasis& basis) {
     const cln::cl_RA re = cln::the<cln::cl_RA>(cln::realpart(z)), im = cln::the<cln::cl_RA>(cln::imagpart(z));
     const cln::cl_I q = cln::lcm(cln::denominator(re), cln::denominator(im));
-    return ScaledGaussian(cln::the<cln::cl_I>(re * q), cln::the<cln::cl_I>(im * q), basis.factorize(q), &basis);
+    ScaledGaussian r;
+    to_fmpz(r.re_, cln::the<cln::cl_I>(re * q));
+    to_fmpz(r.im_, cln::the<cln::cl_I>(im * q));
+    fmpz_t d;
+    fmpz_init(d);
+    to_fmpz(d, q);
+    r.den_ = basis.factorize(d);
+    fmpz_clear(d);
+    r.basis_ = &basis;
+    return r;
 }
 
 cln::cl_N ScaledGaussian::to_number() const {
-    cln::cl_I q = 1;
-    for (std::size_t i = 0; i < den_.size(); ++i)
-        if (den_[i]) q = q * basis_->power(i, den_[i]);
-    return cln::complex(re_ / q, im_ / q);
+    fmpz_t q;
+    fmpz_init(q);
+    if (basis_)
+        basis_->value(q, den_);
+    else
+        fmpz_one(q);
+    const cln::cl_I d = to_cl_I(q);
+    fmpz_clear(q);
+    return cln::complex(to_cl_I(re_) / d, to_cl_I(im_) / d);
+}
+
+ScaledGaussian ScaledGaussian::conj() const {
+    ScaledGaussian r = *this;
+    fmpz_neg(r.im_, r.im_);
+    return r;
+}
+
+ScaledGaussian ScaledGaussian::real_part_times2() const {
+    ScaledGaussian r;
+    if (fmpz_is_zero(re_)) return r;
+    fmpz_mul_ui(r.re_, re_, 2);
+    r.den_ = den_;
+    r.basis_ = basis_;
+    return r;
 }
 
 ScaledGaussian ScaledGaussian::times_ik_power(long k, int m) const {
     // (ik)^m = k^m i^m
-    const cln::cl_I km = cln::expt_pos(cln::cl_I(k), static_cast<unsigned long>(m));
-    cln::cl_I r = re_ * km, i = im_ * km;
+    ScaledGaussian r = *this;
+    fmpz_t km;
+    fmpz_init_set_si(km, k);
+    fmpz_pow_ui(km, km, static_cast<ulong>(m));
+    fmpz_mul(r.re_, r.re_, km);
+    fmpz_mul(r.im_, r.im_, km);
+    fmpz_clear(km);
     switch (m % 4) {
         case 0:
-            return ScaledGaussian(r, i, den_, basis_);
-        case 1:
-            return ScaledGaussian(-i, r, den_, basis_);
+            break;
+        case 1:  // i (re + i im) = -im + i re
+            fmpz_swap(r.re_, r.im_), fmpz_neg(r.re_, r.re_);
+            break;
         case 2:
-            return ScaledGaussian(-r, -i, den_, basis_);
-        default:
-            return ScaledGaussian(i, -r, den_, basis_);
+            fmpz_neg(r.re_, r.re_), fmpz_neg(r.im_, r.im_);
+            break;
+        default:  // -i (re + i im) = im - i re
+            fmpz_swap(r.re_, r.im_), fmpz_neg(r.im_, r.im_);
+            break;
     }
+    return r;
+}
+
+ScaledGaussian& ScaledGaussian::operator+=(const ScaledGaussian& b) {
+    if (b.is_zero()) return *this;
+    if (is_zero()) return *this = b;
+    if (!basis_) basis_ = b.basis_;
+    if (den_ == b.den_) {
+        fmpz_add(re_, re_, b.re_);
+        fmpz_add(im_, im_, b.im_);
+        return *this;
+    }
+    // Both over the largest exponents: this one scaled by sa, b by sb.
+    const std::size_t n = std::max(den_.size(), b.den_.size());
+    fmpz_t sa, sb;
+    fmpz_init_set_ui(sa, 1);
+    fmpz_init_set_ui(sb, 1);
+    std::vector<unsigned> den(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const unsigned ea = i < den_.size() ? den_[i] : 0, eb = i < b.den_.size() ? b.den_[i] : 0;
+        den[i] = std::max(ea, eb);
+        if (den[i] > ea) fmpz_mul(sa, sa, basis_->power(i, den[i] - ea));
+        if (den[i] > eb) fmpz_mul(sb, sb, basis_->power(i, den[i] - eb));
+    }
+    fmpz_mul(re_, re_, sa);
+    fmpz_mul(im_, im_, sa);
+    fmpz_addmul(re_, b.re_, sb);
+    fmpz_addmul(im_, b.im_, sb);
+    fmpz_clear(sa);
+    fmpz_clear(sb);
+    den_ = std::move(den);
+    return *this;
 }
 
 ScaledGaussian operator+(const ScaledGaussian& a, const ScaledGaussian& b) {
-    if (a.is_zero()) return b;
-    if (b.is_zero()) return a;
-    IntegerBasis& basis = *(a.basis_ ? a.basis_ : b.basis_);
-    const std::size_t n = std::max(a.den_.size(), b.den_.size());
-    std::vector<unsigned> den(n, 0);
-    cln::cl_I sa = 1, sb = 1;
-    for (std::size_t i = 0; i < n; ++i) {
-        const unsigned ea = i < a.den_.size() ? a.den_[i] : 0, eb = i < b.den_.size() ? b.den_[i] : 0;
-        den[i] = std::max(ea, eb);
-        if (den[i] > ea) sa = sa * basis.power(i, den[i] - ea);
-        if (den[i] > eb) sb = sb * basis.power(i, den[i] - eb);
-    }
-    return ScaledGaussian(a.re_ * sa + b.re_ * sb, a.im_ * sa + b.im_ * sb, std::move(den), &basis);
+    ScaledGaussian r = a;
+    r += b;
+    return r;
 }
 
 ScaledGaussian operator-(const ScaledGaussian& a, const ScaledGaussian& b) {
-    return a + ScaledGaussian(-b.re_, -b.im_, b.den_, b.basis_);
+    ScaledGaussian r = b;
+    fmpz_neg(r.re_, r.re_);
+    fmpz_neg(r.im_, r.im_);
+    return a + r;
 }
 
-namespace {
-std::vector<unsigned> product_denominator(const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
-    std::vector<unsigned> den(std::max(a.size(), b.size()), 0);
-    for (std::size_t i = 0; i < den.size(); ++i) den[i] = (i < a.size() ? a[i] : 0) + (i < b.size() ? b[i] : 0);
-    return den;
+void ScaledGaussian::shape_product(const ScaledGaussian& a, const ScaledGaussian& b) {
+    den_.assign(std::max(a.den_.size(), b.den_.size()), 0);
+    for (std::size_t i = 0; i < den_.size(); ++i)
+        den_[i] = (i < a.den_.size() ? a.den_[i] : 0) + (i < b.den_.size() ? b.den_[i] : 0);
+    basis_ = a.basis_ ? a.basis_ : b.basis_;
 }
-}  // namespace
 
 ScaledGaussian operator*(const ScaledGaussian& a, const ScaledGaussian& b) {
-    if (a.is_zero() || b.is_zero()) return ScaledGaussian();
-    return ScaledGaussian(a.re_ * b.re_ - a.im_ * b.im_, a.re_ * b.im_ + a.im_ * b.re_,
-                          product_denominator(a.den_, b.den_), a.basis_ ? a.basis_ : b.basis_);
+    ScaledGaussian r;
+    if (a.is_zero() || b.is_zero()) return r;
+    r.shape_product(a, b);
+    fmpz_mul(r.re_, a.re_, b.re_);
+    fmpz_submul(r.re_, a.im_, b.im_);
+    fmpz_mul(r.im_, a.re_, b.im_);
+    fmpz_addmul(r.im_, a.im_, b.re_);
+    return r;
 }
 
 std::pair<ScaledGaussian, ScaledGaussian> ScaledGaussian::product_and_mirror(const ScaledGaussian& x,
                                                                              const ScaledGaussian& y,
                                                                              bool conj_second) {
-    if (x.is_zero() || y.is_zero()) return {ScaledGaussian(), ScaledGaussian()};
-    const cln::cl_I ac = x.re_ * y.re_, bd = x.im_ * y.im_, ad = x.re_ * y.im_, bc = x.im_ * y.re_;
-    std::vector<unsigned> den = product_denominator(x.den_, y.den_);
-    IntegerBasis* basis = x.basis_ ? x.basis_ : y.basis_;
-    ScaledGaussian mirror(ac + bd, conj_second ? bc - ad : ad - bc, den, basis);
-    return {ScaledGaussian(ac - bd, ad + bc, std::move(den), basis), std::move(mirror)};
+    ScaledGaussian p, m;
+    if (x.is_zero() || y.is_zero()) return {std::move(p), std::move(m)};
+    p.shape_product(x, y);
+    m.den_ = p.den_;
+    m.basis_ = p.basis_;
+    fmpz_t bd, ad;
+    fmpz_init(bd);
+    fmpz_init(ad);
+    fmpz_mul(p.re_, x.re_, y.re_);  // ac
+    fmpz_mul(bd, x.im_, y.im_);     // bd
+    fmpz_mul(ad, x.re_, y.im_);     // ad
+    fmpz_mul(p.im_, x.im_, y.re_);  // bc
+    fmpz_add(m.re_, p.re_, bd);     // ac + bd
+    fmpz_sub(p.re_, p.re_, bd);     // ac - bd
+    if (conj_second)
+        fmpz_sub(m.im_, p.im_, ad);  // bc - ad
+    else
+        fmpz_sub(m.im_, ad, p.im_);  // ad - bc
+    fmpz_add(p.im_, p.im_, ad);      // ad + bc
+    fmpz_clear(bd);
+    fmpz_clear(ad);
+    return {std::move(p), std::move(m)};
 }
 
 }  // namespace bristlebot

@@ -7,66 +7,6 @@
 
 namespace bristlebot {
 
-SeriesPrecision::~SeriesPrecision() {
-    for (auto& list : powers_)
-        for (fmpz* p : list) {
-            fmpz_clear(p);
-            delete p;
-        }
-}
-
-std::size_t SeriesPrecision::index_of(const fmpz_t f) {
-    for (std::size_t i = 0; i < powers_.size(); ++i)
-        if (fmpz_equal(powers_[i][1], f)) return i;
-    fmpz* one = new fmpz;
-    fmpz_init_set_ui(one, 1);
-    fmpz* first = new fmpz;
-    fmpz_init_set(first, f);
-    powers_.push_back({one, first});
-    return powers_.size() - 1;
-}
-
-std::vector<unsigned> SeriesPrecision::factorize(const fmpz_t q_in) {
-    std::vector<unsigned> e;
-    fmpz_t q, p;
-    fmpz_init_set(q, q_in);
-    fmpz_init(p);
-    auto add = [&](const fmpz_t f) {
-        const std::size_t i = index_of(f);
-        if (e.size() <= i) e.resize(i + 1, 0);
-        ++e[i];
-    };
-    for (std::size_t i = 0; i < powers_.size() && fmpz_cmp_ui(q, 1) > 0; ++i) {
-        while (fmpz_divisible(q, powers_[i][1])) {
-            if (e.size() <= i) e.resize(i + 1, 0);
-            ++e[i];
-            fmpz_divexact(q, q, powers_[i][1]);
-        }
-    }
-    for (ulong prime = 2; prime < 200 && fmpz_cmp_ui(q, 1) > 0; ++prime) {
-        while (fmpz_divisible_si(q, static_cast<slong>(prime))) {
-            fmpz_set_ui(p, prime);
-            add(p);
-            fmpz_divexact_ui(q, q, prime);
-        }
-    }
-    if (fmpz_cmp_ui(q, 1) > 0) add(q);
-    fmpz_clear(q);
-    fmpz_clear(p);
-    return e;
-}
-
-const fmpz* SeriesPrecision::power(std::size_t i, unsigned e) {
-    auto& list = powers_[i];
-    while (list.size() <= e) {
-        fmpz* next = new fmpz;
-        fmpz_init(next);
-        fmpz_mul(next, list.back(), list[1]);
-        list.push_back(next);
-    }
-    return list[e];
-}
-
 TruncatedSeries::TruncatedSeries(const fmpq_t r, long n, SeriesPrecision* precision) : n_(n), precision_(precision) {
     init();
     fmpz_poly_set_fmpz(re_, fmpq_numref(r));

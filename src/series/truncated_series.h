@@ -24,6 +24,8 @@
 // product of that order (FLINT's truncated products, fmpz_poly_mullow).
 #pragma once
 
+#include "series/integer_basis.h"
+
 #include <flint/fmpq.h>
 #include <flint/fmpq_poly.h>
 #include <flint/fmpz_poly.h>
@@ -37,24 +39,15 @@ namespace bristlebot {
 
 // What the elements of one derivation share: the precision in force for
 // new products (set by the caller between orders) and the integer basis of
-// the denominators with its powers.
+// the denominators.
 class SeriesPrecision {
 public:
-    SeriesPrecision() = default;
-    ~SeriesPrecision();
-    SeriesPrecision(const SeriesPrecision&) = delete;
-    SeriesPrecision& operator=(const SeriesPrecision&) = delete;
     long current = 1;
-    // Exponents with q = prod basis[i]^e[i] (q > 0): the registered factors
-    // and small primes are divided out first, so that denominators share
-    // factors; what remains is registered.
-    std::vector<unsigned> factorize(const fmpz_t q);
-    // basis[i]^e
-    const fmpz* power(std::size_t i, unsigned e);
+    std::vector<unsigned> factorize(const fmpz_t q) { return basis_.factorize(q); }
+    const fmpz* power(std::size_t i, unsigned e) { return basis_.power(i, e); }
 
 private:
-    std::size_t index_of(const fmpz_t f);
-    std::vector<std::vector<fmpz*>> powers_;  // powers_[i][e], each fmpz heap-allocated and fmpz_init'ed
+    IntegerBasis basis_;
 };
 
 class TruncatedSeries {
