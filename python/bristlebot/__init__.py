@@ -342,8 +342,9 @@ def sweep(robot=None, f_from=None, f_to=None, points=41, order=4, simulate=False
     robot: a robot file (JSON) or the name of one under derivations/robots/
     ("toothbrush", "lab_robot"); set: SI overrides {"M": 0.01, ...} or
     "M=0.01,...". order: series through r0^order (>= 2); simulate=True also
-    integrates the dimensional model at every frequency (on `threads`
-    threads, 0 = all cores). Returns a SweepResult.
+    integrates the dimensional model at every frequency. threads: worker
+    processes for the series and threads for the integrations (0 = all
+    cores). Returns a SweepResult.
     """
     if f_from is None or f_to is None:
         raise UsageError("sweep needs f_from and f_to (Hz)")

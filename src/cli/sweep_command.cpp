@@ -103,7 +103,7 @@ Runner add_sweep_command(CLI::App& app) {
     app.add_option("--plot", o->plot, "Plot vbar against frequency with gnuplot to FILE.svg or FILE.png");
     app.add_option("--plot-script", o->plot_script,
                    "Also write the gnuplot script of the plot (with inline data) to FILE");
-    app.add_option("--threads", o->threads, "Worker threads for --simulate (default: all cores)");
+    app.add_option("--threads", o->threads, "Worker processes for the series and threads for --simulate (default: all cores)");
     app.add_option("--model", o->model, "Forced-route model file or name")->default_str("bristlebot_forced");
     app.add_flag("--force", o->force, "Overwrite existing output files");
     app.add_flag("--yes", o->yes,

@@ -1,5 +1,7 @@
 #include "app/bristlebot/physical_series.h"
 
+#include <cstring>
+
 #include "model/parameter_point.h"
 #include "numerics/numeric_failure.h"
 
@@ -88,6 +90,44 @@ double SeriesAtPoint::vbar(int K) const {
     for (int j = 0; j <= K && j < static_cast<int>(mean_w.size()); ++j)
         sum += std::pow(r0, j) * mean_w[static_cast<std::size_t>(j)];
     return velocity_scale * sum;
+}
+
+namespace {
+// The fields of a SeriesAtPoint in one order, for both directions.
+template <class Visit>
+void fields(SeriesAtPoint& s, Visit&& visit) {
+    for (double* x : {&s.Omega, &s.normalized.xi, &s.normalized.lambda, &s.normalized.omega, &s.normalized.alpha,
+                      &s.normalized.eps, &s.r0, &s.c, &s.eta_leading, &s.min_n, &s.velocity_scale, &s.n_tail_ratio})
+        visit(*x);
+}
+}  // namespace
+
+std::string series_bytes(const SeriesAtPoint& s_in) {
+    SeriesAtPoint s = s_in;
+    std::string out;
+    auto put = [&](double x) { out.append(reinterpret_cast<const char*>(&x), sizeof x); };
+    fields(s, put);
+    const double count = static_cast<double>(s.mean_w.size());
+    put(count);
+    for (double w : s.mean_w) put(w);
+    return out;
+}
+
+SeriesAtPoint series_from_bytes(const std::string& bytes) {
+    SeriesAtPoint s;
+    std::size_t at = 0;
+    auto get = [&](double& x) {
+        if (at + sizeof x > bytes.size()) throw InternalError("a worker's series at a point is truncated");
+        std::memcpy(&x, bytes.data() + at, sizeof x);
+        at += sizeof x;
+    };
+    fields(s, get);
+    double count = 0;
+    get(count);
+    s.mean_w.resize(static_cast<std::size_t>(count));
+    for (double& w : s.mean_w) get(w);
+    if (at != bytes.size()) throw InternalError("a worker's series at a point has trailing bytes");
+    return s;
 }
 
 SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const Robot& robot, double Omega, int order) {

@@ -23,6 +23,7 @@
 #include "app/bristlebot/robot.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace bristlebot::physical {
@@ -43,6 +44,11 @@ struct SeriesAtPoint {
     // vbar through r0^K [m/s].
     double vbar(int K) const;
 };
+
+// The value as bytes and back (exactly: the doubles' bits), to carry it
+// from a worker process (see map_in_processes).
+std::string series_bytes(const SeriesAtPoint& s);
+SeriesAtPoint series_from_bytes(const std::string& bytes);
 
 // GiNaC is not thread-safe: call from one thread only.
 SeriesAtPoint series_at(const std::shared_ptr<const Model>& forced_model, const Robot& robot, double Omega, int order);

@@ -1,4 +1,5 @@
 #include "app/bristlebot/sweep.h"
+#include "physical/process_map.h"
 
 #include "model/parameter_point.h"  // UsageError
 #include "numerics/numeric_failure.h"
@@ -146,33 +147,38 @@ SweepResult run_sweep(const std::shared_ptr<const Model>& forced_model, const Ro
             ++done;
         }
     };
-    std::vector<std::thread> pool;
-    if (options.simulate) {
-        unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-        for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-    }
+    const unsigned cores = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     ProgressBar bar(options.progress, options.simulate ? 2 * n + 1 : n + 1);
-    const auto report = [&](std::size_t series_done) { bar.update(series_done + done.load()); };
+    // The reversal first: a robot the series cannot describe at all (r0 far
+    // too large) is refused before the points are computed.
+    std::vector<std::string> series;
     try {
-        // This thread: every GiNaC computation.
-        // The reversal first: a robot the series cannot describe at all (r0 far too
-        // large) is refused before the points are computed.
         result.reversal = predict_reversal(forced_model, robot);
-        for (std::size_t i = 0; i < n && !stop; ++i) {
-            result.rows[i].series = series_at(forced_model, robot, 2 * M_PI * result.rows[i].f_hz, options.order);
-            result.rows[i].status = series_status(result.rows[i].series, options.order);
-            report(i + 1);
-        }
-        report(n + 1);
+        bar.update(1);
+        // The series at every point, on every core: in child processes, since
+        // GiNaC is not thread-safe (and before any thread is started).
+        series = map_in_processes(
+            n, cores,
+            [&](std::size_t i) {
+                return series_bytes(series_at(forced_model, robot, 2 * M_PI * result.rows[i].f_hz, options.order));
+            },
+            [&](std::size_t series_done) { bar.update(1 + series_done); });
     } catch (...) {
-        stop = true;
-        for (auto& t : pool) t.join();
         bar.finish();
         throw;
     }
-    while (options.simulate && done.load() < n && !stop) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        report(n + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        result.rows[i].series = series_from_bytes(series[i]);
+        result.rows[i].status = series_status(result.rows[i].series, options.order);
+    }
+    // The simulations, on a pool of threads.
+    std::vector<std::thread> pool;
+    if (options.simulate) {
+        for (unsigned t = 0; t < cores; ++t) pool.emplace_back(worker);
+        while (done.load() < n && !stop) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            bar.update(n + 1 + done.load());
+        }
     }
     for (auto& t : pool) t.join();
     bar.finish();
