@@ -300,8 +300,23 @@ HarmonicOperator ExpressionGraph::harmonic_operator() const {
     for (std::size_t r = 0; r < rows.size(); ++r) {
         coefficients[r].resize(m.functions().size());
         for (std::size_t f = 0; f < m.functions().size(); ++f)
-            for (int d = 0; d <= m.max_derivative(m.functions()[f].name); ++d)
-                coefficients[r][f].push_back(linear_coefficient(rows[r], static_cast<int>(f), d));
+            for (int d = 0; d <= m.max_derivative(m.functions()[f].name); ++d) {
+                const ex c = linear_coefficient(rows[r], static_cast<int>(f), d);
+                // Harmonic balance needs a constant-coefficient zero-order operator.
+                if (c.has(m.tau())) {
+                    const std::string where = r < equation_ex_.size()
+                                                  ? m.source() + ":" + std::to_string(m.equation_line(r)) +
+                                                        ": equation " + std::to_string(r + 1)
+                                                  : m.source() + ": output " + tunings[r - equation_ex_.size()].output;
+                    const std::string name = m.functions()[f].name + std::string(static_cast<std::size_t>(d), '\'');
+                    throw ModelError(where + ": at order 0 the coefficient of " + name + " depends on tau (" +
+                                     m.user_string(c) +
+                                     "); the zero-order operator must have constant coefficients, "
+                                     "so terms in tau need a factor of the small parameter " +
+                                     m.user_string(m.small()));
+                }
+                coefficients[r][f].push_back(c);
+            }
     }
     return HarmonicOperator(std::move(coefficients), equation_ex_.size(), std::move(unknowns), std::move(tunings));
 }
