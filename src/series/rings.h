@@ -46,6 +46,7 @@ void add_to(E& acc, const E& v) {
 inline void add_to(RationalFunction& acc, const RationalFunction& v) { acc += v; }
 // In place: no copy of the running total.
 inline void add_to(TruncatedSeries& acc, const TruncatedSeries& v) { acc += v; }
+inline void add_to(ScaledGaussian& acc, const ScaledGaussian& v) { acc += v; }
 }  // namespace detail
 
 // The ring operations of an exact element type that provides them as its
