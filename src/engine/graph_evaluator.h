@@ -8,6 +8,7 @@
 #include "engine/expression_graph.h"
 #include "series/trig_poly.h"
 
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -96,6 +97,7 @@ public:
                     r = d[static_cast<std::size_t>(n.args[0])].scaled(constants_[i]);
                     break;
             }
+            if (const std::size_t top = limit(i, j); top != whole) r.truncate_harmonics(top);
             r.trim();
             if (!r.empty()) {
                 coefficients_[i][j] += r;
@@ -106,9 +108,27 @@ public:
 
     const Poly& coefficient(int node, std::size_t j) const { return coefficients_[static_cast<std::size_t>(node)][j]; }
 
+    // The means-only solve (PerturbationEngine::want_means_only): node i's
+    // order-j coefficient is formed only up to harmonic R (K - j) + S_i,
+    // S_i from harmonic_allowances (none: whole).
+    void limit_harmonics(std::vector<std::optional<long>> allowance, long rate, long order) {
+        allowance_ = std::move(allowance);
+        rate_ = rate;
+        order_ = order;
+    }
+
 private:
+    static constexpr std::size_t whole = static_cast<std::size_t>(-1);
+    // The highest harmonic of node i at order j that is used; `whole` for all.
+    std::size_t limit(std::size_t i, std::size_t j) const {
+        if (allowance_.empty() || !allowance_[i]) return whole;
+        const long l = rate_ * (order_ - static_cast<long>(j)) + *allowance_[i];
+        return l < 0 ? 0 : static_cast<std::size_t>(l);  // below 0 nothing is used; harmonic 0 is kept
+    }
+
     Poly compute(const GraphNode& n, std::size_t self, std::size_t j, const FunctionSeries& functions) {
         Poly r;
+        const std::size_t top = limit(self, j);
         switch (n.op) {
             case NodeOp::Constant:
                 if (j == 0) r.grow_to(0) = constants_[self];
@@ -131,7 +151,7 @@ private:
                 r = arg(n.args[0], j).scaled(constants_[self]);
                 break;
             case NodeOp::Mul:
-                for (std::size_t i = 0; i <= j; ++i) r.add_product(arg(n.args[0], i), arg(n.args[1], j - i));
+                for (std::size_t i = 0; i <= j; ++i) r.add_product(arg(n.args[0], i), arg(n.args[1], j - i), top);
                 break;
             case NodeOp::Sin:
             case NodeOp::Cos:
@@ -150,6 +170,7 @@ private:
                 r = pow1p_series(n, self, j);
                 break;
         }
+        if (top != whole) r.truncate_harmonics(top);
         r.trim();
         return r;
     }
@@ -246,6 +267,8 @@ private:
     const Ring* ring_ = nullptr;
     std::vector<typename Ring::Elem> constants_;
     std::vector<std::vector<Poly>> coefficients_;
+    std::vector<std::optional<long>> allowance_;  // empty: every harmonic
+    long rate_ = 0, order_ = 0;
 };
 
 }  // namespace bristlebot

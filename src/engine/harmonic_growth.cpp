@@ -1,6 +1,7 @@
 #include "engine/harmonic_growth.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace bristlebot {
@@ -139,6 +140,72 @@ std::optional<long> harmonic_growth_rate(const ExpressionGraph& graph) {
         R = next;
     }
     return std::nullopt;
+}
+
+std::vector<std::optional<long>> harmonic_allowances(const ExpressionGraph& graph, long R) {
+    const auto& nodes = graph.nodes();
+    const std::vector<Bound> bound = node_bounds(graph, R);
+    // s_b: the largest of (harmonics at order m) - R m over b's orders, or
+    // nothing if unbounded; a node without terms shifts nothing.
+    auto shift = [&](int b) -> std::optional<long> {
+        const Bound& x = bound[static_cast<std::size_t>(b)];
+        long s = std::numeric_limits<long>::min() / 4;
+        if (x.has_zero) s = std::max(s, x.zero);
+        if (x.has_positive) {
+            if (x.rate > R) return std::nullopt;
+            s = std::max(s, (x.rate - R) * x.valuation + x.offset);  // largest at m = valuation
+        }
+        return s;
+    };
+    const long unneeded = std::numeric_limits<long>::min() / 4;
+    std::vector<std::optional<long>> S(nodes.size(), unneeded);
+    const Model& m = graph.model();
+    std::vector<int> roots = graph.equations();
+    for (std::size_t f = 0; f < m.functions().size(); ++f)
+        if (graph.ansatz(static_cast<int>(f)) >= 0) roots.push_back(graph.ansatz(static_cast<int>(f)));
+    for (const auto& o : m.outputs()) roots.push_back(graph.output(o.name));
+    for (int r : roots) S[static_cast<std::size_t>(r)] = std::max<long>(*S[static_cast<std::size_t>(r)], 0);
+    auto raise = [&](int a, const std::optional<long>& need) {
+        auto& s = S[static_cast<std::size_t>(a)];
+        if (!s) return;
+        if (!need)
+            s.reset();
+        else
+            s = std::max(*s, *need);
+    };
+    auto plus = [](const std::optional<long>& a, const std::optional<long>& b) -> std::optional<long> {
+        if (!a || !b) return std::nullopt;
+        return *a + *b;
+    };
+    // Arguments come before their consumers: one pass from the last node.
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        const GraphNode& n = nodes[i];
+        const std::optional<long> own = S[i];
+        switch (n.op) {
+            case NodeOp::Add:
+            case NodeOp::Scale:
+            case NodeOp::SmallPart:
+                for (int a : n.args) raise(a, own);
+                break;
+            case NodeOp::Mul:
+                raise(n.args[0], plus(own, shift(n.args[1])));
+                raise(n.args[1], plus(own, shift(n.args[0])));
+                break;
+            case NodeOp::Sin:
+            case NodeOp::Cos:
+            case NodeOp::Exp:
+            case NodeOp::Log1p:
+            case NodeOp::Pow1p:
+                // Kept whole (their recurrences read their own past coefficients).
+                S[i].reset();
+                if (n.partner >= 0) S[static_cast<std::size_t>(n.partner)].reset();
+                for (int a : n.args) raise(a, std::nullopt);
+                break;
+            default:
+                break;
+        }
+    }
+    return S;
 }
 
 }  // namespace bristlebot

@@ -35,4 +35,15 @@ namespace bristlebot {
 // root, or no fixed point within the model's harmonic limits).
 std::optional<long> harmonic_growth_rate(const ExpressionGraph& graph);
 
+// For the means-only solve with rate R: per node, how far above R (K - j)
+// its order-j harmonics can still reach a wanted harmonic of a root
+// (k <= R (K - j)), or nothing where the node is kept whole. Harmonic k of
+// node a, multiplied by a node b whose harmonics at order m are at most
+// R m + s_b (s_b = max over m of the bound minus R m), lands at least at
+// k - R m - s_b on order j + m; so a needs S_a = max over its consumers n
+// of S_n + s_b (sums pass S_n through; roots have S = 0). Products with a
+// cofactor whose harmonics grow faster than R, and the elementary
+// functions and everything under them, are kept whole.
+std::vector<std::optional<long>> harmonic_allowances(const ExpressionGraph& graph, long R);
+
 }  // namespace bristlebot

@@ -134,9 +134,16 @@ public:
     // other harmonic reaches a mean through order K. The others stay zero
     // and the equations are checked at the solved harmonics only. Without a
     // bound R every harmonic is solved. Returns R.
+    // Call before solving.
     std::optional<long> want_means_only(std::size_t K) {
         means_rate_ = harmonic_growth_rate(graph_);
         means_order_ = static_cast<long>(K);
+        // The graph's nodes too are formed only up to the harmonics that
+        // reach a wanted one (exact rings: the floating ones' rounding
+        // bounds are not worth the bookkeeping).
+        if constexpr (!floating)
+            if (means_rate_)
+                evaluator_.limit_harmonics(harmonic_allowances(graph_, *means_rate_), *means_rate_, means_order_);
         return means_rate_;
     }
     // Called on every solved value (function, order j, harmonic k) before it

@@ -81,32 +81,57 @@ public:
     // the same four real products. Only nonzero harmonics are visited (a
     // parity-symmetric model fills every other one), in increasing (p, q),
     // so every coefficient sums its terms in the order of a dense double loop.
-    void add_product(const TrigPoly& a, const TrigPoly& b) {
+    void add_product(const TrigPoly& a, const TrigPoly& b) { add_product(a, b, static_cast<std::size_t>(-1)); }
+
+    // The same, only the harmonics up to `limit` (the others are not formed).
+    void add_product(const TrigPoly& a, const TrigPoly& b, std::size_t limit) {
         if (a.c_.empty() || b.c_.empty()) return;
-        const std::size_t d = a.c_.size() + b.c_.size() - 1;
+        const std::size_t full = a.c_.size() + b.c_.size() - 1;
+        const std::size_t d = limit < full ? limit + 1 : full;
         if (c_.size() < d) c_.resize(d, Ring::zero());
         thread_local std::vector<std::size_t> ia, ib;
         nonzero(a, ia);
         nonzero(b, ib);
+        if (ia.empty() || ib.empty()) return;
         const std::size_t nb = ib.size();
         Elem* c = c_.data();
         const Elem* y = b.c_.data();
         for (const std::size_t p : ia) {
             const Elem& x = a.c_[p];
             std::size_t v = 0;
-            if (ib[0] == 0) Ring::add_mul(c[p], x, y[0]), ++v;  // q = 0 has no mirror image
+            if (ib[0] == 0) {  // q = 0 has no mirror image
+                if (p <= limit) Ring::add_mul(c[p], x, y[0]);
+                ++v;
+            }
             if (p == 0) {
-                for (; v < nb; ++v) Ring::add_mul(c[ib[v]], x, y[ib[v]]);
+                for (; v < nb && ib[v] <= limit; ++v) Ring::add_mul(c[ib[v]], x, y[ib[v]]);
                 continue;
             }
-            for (; v < nb && ib[v] < p; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[p - ib[v]], x, y[ib[v]], true);
+            for (; v < nb && ib[v] < p; ++v) {
+                const std::size_t q = ib[v];
+                if (p + q <= limit)
+                    Ring::add_mul_mirror(c[p + q], c[p - q], x, y[q], true);
+                else if (p - q <= limit)
+                    Ring::add_mul(c[p - q], x, Ring::conj(y[q]));
+            }
             if (v < nb && ib[v] == p) {
-                Ring::add_mul(c[2 * p], x, y[p]);
+                if (2 * p <= limit) Ring::add_mul(c[2 * p], x, y[p]);
                 Ring::accumulate(c[0], Ring::real_part_times2(Ring::conj(x) * y[p]));
                 ++v;
             }
-            for (; v < nb; ++v) Ring::add_mul_mirror(c[p + ib[v]], c[ib[v] - p], x, y[ib[v]], false);
+            for (; v < nb && ib[v] - p <= limit; ++v) {
+                const std::size_t q = ib[v];
+                if (p + q <= limit)
+                    Ring::add_mul_mirror(c[p + q], c[q - p], x, y[q], false);
+                else
+                    Ring::add_mul(c[q - p], Ring::conj(x), y[q]);
+            }
         }
+    }
+
+    // Only the harmonics up to `limit`.
+    void truncate_harmonics(std::size_t limit) {
+        if (limit < c_.size()) c_.resize(limit + 1);
     }
 
     const std::vector<Elem>& coefficients() const { return c_; }
