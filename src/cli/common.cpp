@@ -49,18 +49,17 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
         case RingKind::Float:  // 8 s at K = 100 with 50 digits, ~ K^3.4, about linear in the digits
             t = 8.0 * std::pow(K / 100, 3.4) * std::max(1.0, o.digits / 50.0);
             break;
-        case RingKind::Exact:  // 0.9 s at K = 32, ~ K^4
-            t = 0.9 * std::pow(K / 32, 4);
+        case RingKind::Exact:  // 0.6 s at K = 32, ~ K^4 below and ~ K^7.2 above (90 s at K = 64)
+            t = 0.6 * std::pow(K / 32, K <= 32 ? 4.0 : 7.2);
             break;
         case RingKind::Symbolic:
-        case RingKind::Automatic:  // all parameters free (FLINT numerators): 2.1 s at K = 6, 74 s at K = 8, x6 per
-                                   // order
-            t = 2.2 * std::pow(6.0, K - 6);
+        case RingKind::Automatic:  // all parameters free: 0.8 s at K = 6, 28 s at K = 8, x6 per order
+            t = 0.8 * std::pow(6.0, K - 6);
             break;
     }
-    // The reversal at a numeric point: one derivation in truncated Taylor
-    // series (docs/benchmarks.md): 12 s at K = 32, ~ K^5.5 (measured K = 16..32).
-    if (o.reversal && ring == RingKind::Exact) t += 12.0 * std::pow(K / 32, 5.5);
+    // The reversal at a numeric point: one means-only derivation in truncated
+    // Taylor series (docs/benchmarks.md): 2.4 s at K = 32, ~ K^5.5 (measured K = 16..32).
+    if (o.reversal && ring == RingKind::Exact) t += 2.4 * std::pow(K / 32, 5.5);
     return t;
 }
 
