@@ -115,13 +115,20 @@ long root_rate(const Bound& b) {
     return b.rate + std::max<long>(0, ceil_div(b.offset, b.valuation));
 }
 
+// The roots every function's coefficients come from: the equations and the
+// ansatz parts (the callers add the outputs they need).
+std::vector<int> solved_roots(const ExpressionGraph& graph) {
+    std::vector<int> roots = graph.equations();
+    for (std::size_t f = 0; f < graph.model().functions().size(); ++f)
+        if (graph.ansatz(static_cast<int>(f)) >= 0) roots.push_back(graph.ansatz(static_cast<int>(f)));
+    return roots;
+}
+
 }  // namespace
 
 std::optional<long> harmonic_growth_rate(const ExpressionGraph& graph) {
     const Model& m = graph.model();
-    std::vector<int> roots = graph.equations();
-    for (std::size_t f = 0; f < m.functions().size(); ++f)
-        if (graph.ansatz(static_cast<int>(f)) >= 0) roots.push_back(graph.ansatz(static_cast<int>(f)));
+    std::vector<int> roots = solved_roots(graph);
     for (const auto& t : m.tunings()) roots.push_back(graph.output(t.output));
     // R only grows. It stops at a fixed point (within a few steps: a root's
     // rate is like max(R + c_i, d_i) over its terms), or never when some
@@ -160,9 +167,7 @@ std::vector<std::optional<long>> harmonic_allowances(const ExpressionGraph& grap
     const long unneeded = std::numeric_limits<long>::min() / 4;
     std::vector<std::optional<long>> S(nodes.size(), unneeded);
     const Model& m = graph.model();
-    std::vector<int> roots = graph.equations();
-    for (std::size_t f = 0; f < m.functions().size(); ++f)
-        if (graph.ansatz(static_cast<int>(f)) >= 0) roots.push_back(graph.ansatz(static_cast<int>(f)));
+    std::vector<int> roots = solved_roots(graph);
     for (const auto& o : m.outputs()) roots.push_back(graph.output(o.name));
     for (int r : roots) S[static_cast<std::size_t>(r)] = std::max<long>(*S[static_cast<std::size_t>(r)], 0);
     auto raise = [&](int a, const std::optional<long>& need) {

@@ -118,35 +118,7 @@ RationalFunction operator-(const RationalFunction& a) {
 
 RationalFunction operator-(const RationalFunction& a, const RationalFunction& b) { return a + (-b); }
 
-bool RationalFunction::rational_value(fmpq_t out) const {
-    if (parts_.size() != 1 || !parts_[0].den.empty() || !parts_[0].im.is_zero()) return false;
-    if (!fmpq_mpoly_is_fmpq(parts_[0].re.get(), Polynomial::ctx())) return false;
-    fmpq_mpoly_get_fmpq(out, parts_[0].re.get(), Polynomial::ctx());
-    return true;
-}
-
-RationalFunction RationalFunction::times(const fmpq_t number) const {
-    RationalFunction r = *this;
-    for (auto& f : r.parts_) {
-        f.re.scale(number);
-        f.im.scale(number);
-    }
-    if (fmpq_is_zero(number)) r.parts_.clear();
-    return r;
-}
-
 RationalFunction operator*(const RationalFunction& a, const RationalFunction& b) {
-    {
-        // A rational number (the constants of the model's derivatives and of
-        // the series recurrences) scales each fraction: no product, no lifting.
-        fmpq_t q;
-        fmpq_init(q);
-        const bool a_rational = a.rational_value(q), b_rational = !a_rational && b.rational_value(q);
-        RationalFunction r;
-        if (a_rational || b_rational) r = (a_rational ? b : a).times(q);
-        fmpq_clear(q);
-        if (a_rational || b_rational) return r;
-    }
     DenominatorBasis* basis = a.basis_ ? a.basis_ : b.basis_;
     // A sum times one fraction: each of its fractions times that one, their
     // denominators kept apart (the lifting to a common one is deferred to
@@ -171,10 +143,17 @@ RationalFunction operator*(const RationalFunction& a, const RationalFunction& b)
     return r;
 }
 
+namespace {
+// The denominator exponents of a product (trimmed if both are).
+std::vector<unsigned> product_exponents(const std::vector<unsigned>& x, const std::vector<unsigned>& y) {
+    std::vector<unsigned> den(std::max(x.size(), y.size()), 0);
+    for (std::size_t i = 0; i < den.size(); ++i) den[i] = (i < x.size() ? x[i] : 0) + (i < y.size() ? y[i] : 0);
+    return den;
+}
+}  // namespace
+
 RationalFunction::Fraction RationalFunction::fraction_product(const Fraction& x, const Fraction& y) {
-    std::vector<unsigned> den(std::max(x.den.size(), y.den.size()), 0);
-    for (std::size_t i = 0; i < den.size(); ++i)
-        den[i] = (i < x.den.size() ? x.den[i] : 0) + (i < y.den.size() ? y.den[i] : 0);
+    std::vector<unsigned> den = product_exponents(x.den, y.den);
     // (xr + i xi)(yr + i yi), skipping the zero parts.
     Polynomial re, im;
     const bool xr = !x.re.is_zero(), xi = !x.im.is_zero(), yr = !y.re.is_zero(), yi = !y.im.is_zero();
@@ -191,9 +170,7 @@ std::pair<RationalFunction, RationalFunction> RationalFunction::product_and_mirr
                                                                                    bool conj_second) {
     const Fraction &x = a.combined(), &y = b.combined();
     if (x.is_zero() || y.is_zero()) return {RationalFunction(), RationalFunction()};
-    std::vector<unsigned> den(std::max(x.den.size(), y.den.size()), 0);
-    for (std::size_t i = 0; i < den.size(); ++i)
-        den[i] = (i < x.den.size() ? x.den[i] : 0) + (i < y.den.size() ? y.den[i] : 0);
+    std::vector<unsigned> den = product_exponents(x.den, y.den);
     const bool xr = !x.re.is_zero(), xi = !x.im.is_zero(), yr = !y.re.is_zero(), yi = !y.im.is_zero();
     Polynomial ac, bd, ad, bc;
     if (xr && yr) ac = x.re * y.re;

@@ -41,7 +41,6 @@ public:
     RationalFunction real_part() const;
     RationalFunction imag_part() const;
     RationalFunction times(long number) const;
-    RationalFunction times(const fmpq_t number) const;
     // times (i k)^m, the Fourier image of d^m/dtau^m.
     RationalFunction times_ik_power(long k, int m) const;
 
@@ -85,8 +84,6 @@ private:
     // for the zero function).
     const Fraction& combined() const;
     static Fraction fraction_product(const Fraction& x, const Fraction& y);
-    // True, with the value, when this is a rational number.
-    bool rational_value(fmpq_t out) const;
     void add_fraction(const Fraction& f);
 };
 
