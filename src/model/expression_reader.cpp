@@ -328,11 +328,47 @@ private:
             if (n == "tan") return tan(x);
             if (n == "atan") return atan(x);
             if (n == "exp") return exp(x);
-            if (n == "log") return log(x);
+            if (n == "log") return is_constant(x) ? split_log(x) : log(x);
             if (n == "sinh") return sinh(x);
             if (n == "cosh") return cosh(x);
             return tanh(x);
         });
+    }
+
+    // log of a constant over its provably positive factors, as a sum:
+    // log(q b1^k1 b2^k2 ...) = log q + k1 log b1 + ..., and log q over the
+    // primes of q. A constant's log then has one form however the model
+    // writes it (log(a^2) and 2 log(a), log(6) and log(2) + log(3)), so the
+    // exact rings, which hold each log as an independent symbol, see
+    // identities among logs as identities. Exact for positive factors and
+    // real exponents (principal branch); anything else stays log(x).
+    ex split_log(const ex& x) {
+        const exvector factors = is_a<mul>(x) ? exvector(x.begin(), x.end()) : exvector{x};
+        numeric q = 1;
+        ex sum = 0;
+        for (const ex& f : factors) {
+            if (is_a<numeric>(f)) {
+                q *= ex_to<numeric>(f);
+                continue;
+            }
+            const bool real_power = is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_rational();
+            const ex base = real_power ? f.op(0) : f;
+            if (provable_sign(base, c_.positive) <= 0) return log(x);
+            sum += (real_power ? f.op(1) : ex(1)) * log(base);
+        }
+        if (!q.is_rational() || !q.is_positive()) return log(x);
+        return sum + log_of_integer(q.numer()) - log_of_integer(q.denom());
+    }
+    // Trial division by the primes below 2^16; a larger cofactor stays one log.
+    static ex log_of_integer(numeric n) {
+        ex sum = 0;
+        for (long p = 2; p < 65536 && numeric(p * p) <= n; p += p == 2 ? 1 : 2) {
+            long k = 0;
+            while (irem(n, numeric(p)).is_zero()) n = iquo(n, numeric(p)), ++k;
+            if (k) sum += k * log(ex(p));
+        }
+        if (n != 1) sum += log(ex(n));
+        return sum;
     }
 
     // GiNaC's evaluation of a node, its errors in the user's terms.

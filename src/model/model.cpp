@@ -457,6 +457,24 @@ private:
             if (r.elimination.has(*m_.parameter_symbol(r.eliminated)))
                 fail(reversal_line_,
                      "reversal: the expression for " + r.eliminated + " may not contain " + r.eliminated);
+            // The reversal is a point of the model: at its leading value both
+            // parameters lie in their declared ranges (a derived nu = -1 for
+            // "parameter nu > 0" would be a series about no admissible robot).
+            const ex p = r.at.evalf();
+            const ex x = r.elimination.subs(ex(*m_.parameter_symbol(r.parameter)) == r.at).evalf();
+            for (const auto& q : m_.parameters_) {
+                const bool is_p = q.name == r.parameter, is_x = q.name == r.eliminated;
+                if ((!is_p && !is_x) || !q.positive) continue;
+                const ex v = is_p ? p : x;
+                if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real() || ex_to<numeric>(v).is_positive()) continue;
+                fail(reversal_line_,
+                     is_p ? "reversal: the leading value " + r.parameter + " = " + canonical_string(r.at) +
+                                " is outside its declared range " + r.parameter + " > 0"
+                          : "reversal: at " + r.parameter + " = " + canonical_string(r.at) + ", " + r.eliminated +
+                                " = " + r.elimination_text + " is " + canonical_string(r.elimination.subs(
+                                    ex(*m_.parameter_symbol(r.parameter)) == r.at)) +
+                                ", outside its declared range " + r.eliminated + " > 0");
+            }
         }
         if (example_line_) {
             try {

@@ -25,7 +25,13 @@ namespace {
 // independent over Q(parameters) (Ax), so the ring computes with true
 // indeterminates. A non-integer q_i (exp(1/2) beside exp(1) would be a
 // square root of it) is refused like sqrt(2). tanh, sinh, cosh of a constant
-// are written through exp; tan through sin/cos.
+// are written through exp; tan through sin/cos. log(c) is one real symbol per
+// argument as well: GiNaC cannot take the real part or the conjugate of
+// log(a) for a real symbol a (it does not know that a > 0, which the model
+// reader has proved), so log(a) as an opaque atom gave complex coefficients
+// their imaginary parts wrong. The reader has split each log over its
+// positive factors (log(a^2) is 2 log(a)), so distinct arguments are
+// distinct logs; exp(k log(b)) is b^k.
 class ExpGenerators {
 public:
     static ExpGenerators& shared() {
@@ -46,7 +52,7 @@ private:
     static bool has_elementary(const ex& e) {
         for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
             if (is_ex_the_function(*it, exp) || is_ex_the_function(*it, tanh) || is_ex_the_function(*it, sinh) ||
-                is_ex_the_function(*it, cosh) || is_ex_the_function(*it, tan))
+                is_ex_the_function(*it, cosh) || is_ex_the_function(*it, tan) || is_ex_the_function(*it, log))
                 return true;
         return false;
     }
@@ -66,6 +72,7 @@ private:
             const ex p = exponential(a), m = exponential(-a);
             return is_ex_the_function(e, sinh) ? (p - m) / 2 : (p + m) / 2;
         }
+        if (is_ex_the_function(e, log)) return generator("log", rewrite_node(e.op(0)));
         if (is_ex_the_function(e, tan)) {
             const ex a = rewrite_node(e.op(0));
             return sin(a) / cos(a);
@@ -92,27 +99,41 @@ private:
                 monomial = term / q;
             }
             if (q.is_zero()) continue;
+            if (const ex* b = log_argument(monomial)) {  // exp(q log b) = b^q, b > 0
+                product *= pow(*b, q);
+                continue;
+            }
             if (!q.is_integer())
                 throw IrrationalConstant("the constant exp(" + canonical_string(term) +
                                          ") is not a rational function of the parameters and exp(" +
                                          canonical_string(monomial) + ")");
-            product *= pow(generator(monomial), q);
+            product *= pow(generator("exp", monomial), q);
         }
         return product;
     }
-    ex generator(const ex& monomial) {
+    // The symbol standing for function(argument) (exp or log).
+    ex generator(const std::string& function, const ex& argument) {
         std::lock_guard<std::mutex> lock(mutex_);
-        auto it = of_.find(monomial);
-        if (it != of_.end()) return it->second;
+        auto& of = function == "exp" ? exp_of_ : log_of_;
+        auto it = of.find(argument);
+        if (it != of.end()) return it->second;
         // The name is what a message shows; '(' is never part of a user's name.
-        const realsymbol g("exp(" + canonical_string(monomial) + ")");
-        of_.emplace(monomial, g);
-        back_[g] = exp(monomial);
+        const realsymbol g(function + "(" + canonical_string(argument) + ")");
+        of.emplace(argument, g);
+        back_[g] = function == "exp" ? exp(restore_locked(argument)) : log(restore_locked(argument));
+        if (function == "log") log_argument_[g] = argument;
         return g;
     }
+    // b if m is the symbol of log(b).
+    const ex* log_argument(const ex& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        auto it = log_argument_.find(m);
+        return it == log_argument_.end() ? nullptr : &it->second;
+    }
+    ex restore_locked(const ex& e) const { return back_.empty() ? e : e.subs(back_); }
 
     std::mutex mutex_;
-    std::map<ex, ex, ex_is_less> of_;
+    std::map<ex, ex, ex_is_less> exp_of_, log_of_, log_argument_;
     exmap back_;
 };
 

@@ -86,7 +86,7 @@ cat >"$work/rev.model" <<'M'
 model rev "reversal whose derived parameter leaves its range"
 small eta
 parameter mu > 0
-parameter nu > 0
+parameter nu real
 unknown x = 0
 equation x'' + x' + nu*x + x^2 - eta*cos(tau)
 velocity x
@@ -94,8 +94,12 @@ reversal mu at 1 with nu = -mu^2
 M
 expect_error "mu derived as sqrt(-2) from nu = -mu^2" "mu = " derive --model "$work/rev.model" --order 2 --at nu=2
 grep -q "must be > 0\|not real" "$work/err" || fail "derived mu: the message names the range: $(cat "$work/err")"
-expect_error "nu derived as -1 from nu = -mu^2" "nu = -1" derive --model "$work/rev.model" --order 2 --at mu=1
+sed 's/^parameter nu real/parameter nu > 0/; s/^reversal .*/reversal mu at 3 with nu = mu - 2/' "$work/rev.model" >"$work/rev2.model"
+expect_error "nu derived as -1 from nu = mu - 2" "nu = -1" derive --model "$work/rev2.model" --order 2 --at mu=1
 grep -q "must be > 0" "$work/err" || fail "derived nu: the message names the range: $(cat "$work/err")"
+# The reversal's own leading point is checked when the model is read: at mu = 1, nu = -mu^2 = -1 < 0.
+sed 's/^parameter nu real/parameter nu > 0/' "$work/rev.model" >"$work/rev3.model"
+expect_error "reversal point outside the range" "outside its declared range nu > 0" derive --model "$work/rev3.model" --order 2
 
 # A forcing whose function has no first harmonic: no amplitude series, said so.
 cat >"$work/noforce.model" <<'M'
