@@ -159,6 +159,8 @@ private:
             fail("the fractional power " + quoted(base) + "^(" + canonical_string(a) +
                  ") is not a real number: its base is negative");
         if (base.is_zero() && a.is_negative()) fail("division by zero (0 to a negative power)");
+        if (!a.is_integer() && is_constant(base) && !base.is_zero() && provable_sign(base, c_.positive) == 0)
+            condition(base, false, canonical_string(base) + "^(" + canonical_string(a) + ")");
         const ex r = guarded([&] { return pow(base, a); });
         bounded_power(r);
         return r;
@@ -315,12 +317,15 @@ private:
         if (n == "sqrt") {
             if (is_constant(x) && !x.is_zero() && provable_sign(x, c_.positive) < 0)
                 fail("sqrt(" + canonical_string(x) + ") is not a real number: its argument is negative");
+            if (is_constant(x) && !x.is_zero() && provable_sign(x, c_.positive) == 0)
+                condition(x, false, "sqrt(" + canonical_string(x) + ")");
             return guarded([&] { return sqrt(x); });
         }
         if (n == "log" && is_constant(x)) {
             if (x.is_zero()) fail("log(0) is not a number");
             if (provable_sign(x, c_.positive) < 0)
                 fail("log(" + canonical_string(x) + ") is not a real number: its argument is negative");
+            if (provable_sign(x, c_.positive) == 0) condition(x, true, "log(" + canonical_string(x) + ")");
         }
         return guarded([&]() -> ex {
             if (n == "sin") return sin(x);
@@ -333,6 +338,13 @@ private:
             if (n == "cosh") return cosh(x);
             return tanh(x);
         });
+    }
+
+    void condition(const ex& argument, bool strict, const std::string& written) {
+        if (!c_.real_conditions) return;
+        for (const RealCondition& r : *c_.real_conditions)
+            if (r.argument.is_equal(argument) && r.strict == strict) return;
+        c_.real_conditions->push_back({argument, strict, written});
     }
 
     // log of a constant over its provably positive factors, as a sum:

@@ -49,6 +49,16 @@ const std::set<std::string>& reserved_names();
 // tells which symbols are declared > 0.
 int provable_sign(const GiNaC::ex& e, const std::function<bool(const GiNaC::ex&)>& positive);
 
+// A constant under log or a fractional power whose sign the declared
+// ranges do not decide (log(b), sqrt(b) with `parameter b real`): the model
+// is real only where argument > 0 (log) or >= 0 (a fractional power), which
+// every numeric point must satisfy (model/parameter_point.cpp checks it).
+struct RealCondition {
+    GiNaC::ex argument;
+    bool strict = false;   // > 0 (log) rather than >= 0
+    std::string written;   // log(b), sqrt(b), b^(1/3): as the messages show it
+};
+
 struct ExpressionContext {
     // The value of NAME written with `primes` primes (f' is primes = 1);
     // throws (via fail) for a name that is not declared.
@@ -61,6 +71,7 @@ struct ExpressionContext {
     std::function<void(const std::string&)> fail;
     GiNaC::ex tau;
     int* max_harmonic = nullptr;  // raised to the highest k of sin/cos(k*tau) read
+    std::vector<RealCondition>* real_conditions = nullptr;  // appended to, when given
 };
 
 // Reads `text` as one expression of the language.

@@ -532,6 +532,7 @@ private:
         ExpressionContext c;
         c.tau = m_.tau_;
         c.max_harmonic = &m_.max_harmonic_;
+        c.real_conditions = &m_.real_conditions_;
         c.fail = [&](const std::string& what) { fail(line, what + where); };
         c.positive = [&](const ex& s) {
             for (const auto& p : m_.parameters_)

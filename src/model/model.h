@@ -9,6 +9,8 @@
 // of the tau-derivatives f', f'', ...) exists from the end of loading on.
 #pragma once
 
+#include "model/expression_reader.h"
+
 #include <ginac/ginac.h>
 
 #include <map>
@@ -98,6 +100,9 @@ public:
     // The `example` statement's parameter point, as NAME=VALUE,... text
     // (empty if the model declares none): used when --at is omitted.
     const std::string& example_point() const { return example_point_; }
+    // Where the model is real: each log / fractional power of a constant
+    // whose sign its parameters' ranges leave open (expression_reader.h).
+    const std::vector<RealCondition>& real_conditions() const { return real_conditions_; }
     // Names from the statements `errata NAME`, in file order: the
     // applications (src/app/) whose errata and notation the outputs of
     // this model carry. The model layer does not interpret them.
@@ -145,6 +150,7 @@ private:
     GiNaC::ex forcing_scale_ = 1;
     std::optional<Reversal> reversal_;
     std::string example_point_;
+    std::vector<RealCondition> real_conditions_;
     std::vector<std::string> errata_;
     int max_harmonic_ = 0;
     std::map<std::string, GiNaC::ex> table_;

@@ -242,6 +242,33 @@ ParameterPoint ParameterPoint::from_values(const std::map<std::string, numeric>&
             if (p.positive && !(n > 0)) throw UsageError(derived + " must be > 0 as declared");
         }
     }
+    // The model is real at the point: log(b) needs b > 0, sqrt(b) b >= 0,
+    // where the declared ranges left the sign open (a --numeric run would
+    // otherwise drop the imaginary part of log(-3) and print a wrong number).
+    for (const RealCondition& r : model.real_conditions()) {
+        const ex v = r.argument.subs(pt.exact_);
+        int sign = 2;  // unknown
+        if (is_a<numeric>(v) && ex_to<numeric>(v).is_real()) {
+            const numeric& n = ex_to<numeric>(v);
+            sign = n.is_zero() ? 0 : n.is_positive() ? 1 : -1;
+        } else {
+            const ex f = v.evalf();
+            if (is_a<numeric>(f) && ex_to<numeric>(f).is_real() && abs(ex_to<numeric>(f)) > numeric(1, 1000000))
+                sign = ex_to<numeric>(f).is_positive() ? 1 : -1;
+            else if (is_a<numeric>(f))
+                throw UsageError(r.written + " cannot be shown real at this point (its argument " +
+                                 canonical_string(r.argument) + " is within 1e-6 of 0" +
+                                 "); choose another point");
+        }
+        if (sign == 2) continue;  // other parameters still symbolic
+        if (sign < 0 || (sign == 0 && r.strict))
+            throw UsageError(r.written + " is not a real number at this point: its argument " +
+                             canonical_string(r.argument) + " is " + canonical_string(v) +
+                             (r.strict ? ", not > 0" : ", not >= 0") +
+                             (is_a<symbol>(r.argument) ? " (choose another point, or declare 'parameter " +
+                                                             canonical_string(r.argument) + " > 0')"
+                                                       : " (choose another point)"));
+    }
     for (const auto& [s, v] : pt.exact_) pt.numeric_[s] = v;
     pt.all_numeric_ = true;
     for (const auto& p : model.parameters()) {

@@ -368,7 +368,38 @@ public:
             if (is_ex_the_function(e, cos)) return (1 - t * t) / (1 + t * t);
             return 2 * t / (1 - t * t);
         }
+        if (is_ex_the_function(e, exp)) return exponential(e.op(0));
         return atom(e);
+    }
+
+    // exp(q1 m1 + q2 m2 + ...) as G(m1)^q1 G(m2)^q2 ..., one symbol G(m) per
+    // monomial m of the argument (the exact rings' own representation,
+    // series/rational_function.cpp): GiNaC merges exp(1)^2 into exp(2), so
+    // exp(2) and exp(1)^2 as two opaque atoms would hide the identity
+    // between them and a residual that is 0 would not be proved 0. A
+    // non-integer q (exp(1/2)) keeps G(m q) to the first power: the
+    // identity exp(1/2)^2 = exp(1) is then not seen, which can only leave
+    // a zero undecided, never make a nonzero zero.
+    ex exponential(const ex& argument) {
+        const ex c = expand(argument);
+        ex product = 1;
+        for (std::size_t i = 0; i < (is_a<add>(c) ? c.nops() : 1); ++i) {
+            const ex term = is_a<add>(c) ? c.op(i) : c;
+            numeric q = 1;
+            ex monomial = term;
+            if (is_a<numeric>(term)) {
+                q = ex_to<numeric>(term), monomial = 1;
+            } else if (is_a<mul>(term) && is_a<numeric>(term.op(term.nops() - 1))) {
+                q = ex_to<numeric>(term.op(term.nops() - 1));
+                monomial = term / q;
+            }
+            if (q.is_zero()) continue;
+            if (q.is_integer())
+                product *= pow(atom(exp(monomial)), q);
+            else
+                product *= atom(exp(term));
+        }
+        return product;
     }
 
 private:

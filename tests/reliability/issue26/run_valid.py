@@ -62,7 +62,13 @@ def exact(text, names=()):
 
 
 def equal(a, b):
-    return sympy.simplify(sympy.nsimplify(a) - sympy.nsimplify(b)) == 0 if a != b else True
+    if a == b:
+        return True
+    a, b = sympy.sympify(a), sympy.sympify(b)
+    if a.atoms(sympy.Float) or b.atoms(sympy.Float):
+        # A floating value (--numeric) against its closed form: to 1e-12 relative.
+        return abs(sympy.N(a - b, 30)) <= 1e-12 * max(1, abs(sympy.N(b, 30)))
+    return sympy.simplify(sympy.nsimplify(a) - sympy.nsimplify(b)) == 0
 
 
 def load_json(w):
