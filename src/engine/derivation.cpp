@@ -12,6 +12,9 @@
 #include "series/zero_test.h"
 
 #include <chrono>
+#include <cmath>
+#include <complex>
+#include <set>
 #include <optional>
 #include <sstream>
 
@@ -306,6 +309,86 @@ void check_zero_order_exactly(const Model& m, const ParameterPoint& point) {
     }
 }
 
+// The floating rings' result through order min(K, 4) against the exact
+// ring at the same point. The order-0 check above is exact; above it the
+// floating engine bounds the rounding of each order's residual only, so a
+// model whose large terms cancel (1e20 (x + 1)^2 - 1e20 (x^2 + 2x + 1))
+// printed mean(x_2) = 0 for -1/60, with exit 0. The low orders are where
+// such cancellation enters (every term of the model contributes by order
+// 2-4), and the exact ring reaches them in milliseconds. A point the exact
+// ring cannot take (sqrt(3) as a constant) is not checked this way.
+void check_low_orders_exactly(const Model& m, const ParameterPoint& point, const Derivation& floating,
+                              const DerivationOptions& options) {
+    const int K = std::min(options.order, 4);
+    if (K < 1) return;
+    Derivation exact;
+    exact.model = floating.model;
+    exact.point = point;
+    exact.order = K;
+    DerivationOptions low;
+    low.order = K;
+    low.ring = RingKind::Symbolic;
+    low.reversal = false;
+    try {
+        run(SymbolicRing(point.numeric_substitutions()), exact, low);
+    } catch (const IrrationalConstant&) {
+        return;
+    } catch (const UndecidedZero&) {
+        return;
+    } catch (const NotRationalAtPoint&) {
+        return;
+    }
+    const ScopedDigits precision(ScopedDigits::for_double);
+    auto value = [](const ex& e) -> std::complex<double> {
+        if (!is_rational_expression(e))
+            if (const std::optional<std::complex<double>> c = certified_double(e)) return *c;
+        const ex v = e.evalf();
+        if (!is_a<numeric>(v)) return {std::nan(""), 0.0};
+        return {ex_to<numeric>(v).real().to_double(), ex_to<numeric>(v).imag().to_double()};
+    };
+    double scale = 0;  // the largest exact coefficient through order j
+    for (int j = 1; j <= K; ++j) {
+        struct Worst {
+            double difference = -1;
+            std::string where;
+            std::complex<double> got, want;
+        } worst;
+        for (const auto& [name, orders] : exact.series) {
+            const auto it = floating.series.find(name);
+            if (it == floating.series.end() || static_cast<std::size_t>(j) >= orders.size()) continue;
+            auto find = [&](const std::vector<HarmonicList>& o, int k, bool sine) -> ex {
+                if (static_cast<std::size_t>(j) >= o.size()) return 0;
+                for (const Harmonic& h : o[static_cast<std::size_t>(j)])
+                    if (h.k == k) return sine ? h.sin : h.cos;
+                return 0;
+            };
+            std::set<int> ks;
+            for (const Harmonic& h : orders[static_cast<std::size_t>(j)]) ks.insert(h.k);
+            if (static_cast<std::size_t>(j) < it->second.size())
+                for (const Harmonic& h : it->second[static_cast<std::size_t>(j)]) ks.insert(h.k);
+            for (int k : ks)
+                for (bool sine : {false, true}) {
+                    const std::complex<double> want = value(find(orders, k, sine));
+                    const std::complex<double> got = value(find(it->second, k, sine));
+                    scale = std::max(scale, std::abs(want));
+                    const double difference = std::abs(got - want);
+                    if (!(difference <= worst.difference))
+                        worst = {difference, name + "_" + std::to_string(j) + ", " + (sine ? "sin " : "cos ") +
+                                                 std::to_string(k) + "*tau",
+                                 got, want};
+                }
+        }
+        if (worst.difference <= 1e-6 * std::max(scale, 1e-300)) continue;
+        std::ostringstream msg;
+        msg.precision(6);
+        msg << m.source() << ": the floating ring loses the digits of order " << j << " (" << worst.where << ": "
+            << worst.got.real() << " against " << worst.want.real()
+            << " in the exact ring), as where large terms of the model cancel; derive without --numeric, or with "
+               "more --digits";
+        throw EngineError(msg.str());
+    }
+}
+
 bool rational_point(const Model& m, const ParameterPoint& pt) {
     for (const auto& p : m.parameters()) {
         const ex v = ex(p.symbol).subs(pt.substitutions());
@@ -357,11 +440,13 @@ Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPo
             check_zero_order_exactly(*model, point);
             d.ring = "complex<double>";
             run(ComplexDoubleRing(point.numeric_substitutions()), d, options);
+            check_low_orders_exactly(*model, point, d, options);
             break;
         case RingKind::Float:
             check_zero_order_exactly(*model, point);
             d.ring = "cln-float(" + std::to_string(options.digits) + ")";
             run(FloatRing(point.numeric_substitutions(), options.digits), d, options);
+            check_low_orders_exactly(*model, point, d, options);
             break;
     }
     if (options.reversal && model->reversal() && model->velocity() &&
