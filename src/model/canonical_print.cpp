@@ -123,11 +123,33 @@ int sum_sign(const ex& a) {
     std::map<std::string, ex> by_name;
     for (const_preorder_iterator it = a.preorder_begin(); it != a.preorder_end(); ++it)
         if (is_a<symbol>(*it)) by_name.emplace(ex_to<symbol>(*it).get_name(), *it);
-    exmap point;
-    int i = 0;
-    for (const auto& [name, sym] : by_name) point[sym] = numeric(2 * i + 3, i + 5), ++i;
-    const ex v = a.subs(point).evalf().real_part();
-    return is_a<numeric>(v) && ex_to<numeric>(v).is_negative() ? -1 : 1;
+    // The first point is the one double_sign uses. Where the sum vanishes
+    // there (exactly, or to within the rounding of its terms), its sign at
+    // that point would be round-off in GiNaC's term order, which differs
+    // from run to run: the next points decide instead (a sum that is not
+    // the zero function is nonzero at almost every point).
+    for (int attempt = 0; attempt < 6; ++attempt) {
+        exmap point;
+        int i = 0;
+        for (const auto& [name, sym] : by_name)
+            point[sym] = attempt == 0 ? numeric(2 * i + 3, i + 5) : numeric(7 * i + 11 * attempt + 2, 3 * i + 13), ++i;
+        const ex exact = a.subs(point);
+        if (is_a<numeric>(exact) && ex_to<numeric>(exact).is_rational()) {
+            const numeric& n = ex_to<numeric>(exact);
+            if (!n.is_zero()) return n.is_negative() ? -1 : 1;
+            continue;
+        }
+        const ex v = exact.evalf().real_part();
+        if (!is_a<numeric>(v)) return 1;
+        double magnitude = 0;
+        for (const ex& term : a) {
+            const ex t = term.subs(point).evalf();
+            if (is_a<numeric>(t)) magnitude += std::abs(ex_to<numeric>(t).to_double());
+        }
+        const double value = ex_to<numeric>(v).to_double();
+        if (std::abs(value) > 1e-12 * magnitude) return value < 0 ? -1 : 1;
+    }
+    return 1;
 }
 
 }  // namespace

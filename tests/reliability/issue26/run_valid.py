@@ -207,17 +207,22 @@ def check(verb, rest, w, r, args):
         n = open(w + "/" + rest[0], "rb").read().count(b"\n")
         return n == int(rest[1]), "%s has %d lines, want %s" % (rest[0], n, rest[1])
     if verb == "same":
+        # "same N": N runs in all (2 unless given); a nondeterminism that
+        # depends on memory layout shows in some runs only.
+        runs = int(rest[0]) if rest else 2
         first = snapshot(w)
-        again = tempfile.mkdtemp()
-        try:
-            r2 = run(args, again)
-            second = snapshot(again)
-        finally:
-            shutil.rmtree(again)
         # Files, status and an error line (a summary holds the run's timing).
         message = lambda run_, d: run_.stderr.replace(d.encode(), b"$W") if run_.returncode else b""
-        same = (r.returncode, message(r, w)) == (r2.returncode, message(r2, again)) and first == second
-        return same, "a second run differs"
+        for n in range(2, runs + 1):
+            again = tempfile.mkdtemp()
+            try:
+                r2 = run(args, again)
+                second = snapshot(again)
+            finally:
+                shutil.rmtree(again)
+            if not ((r.returncode, message(r, w)) == (r2.returncode, message(r2, again)) and first == second):
+                return False, "run %d differs from the first" % n
+        return True, "%d runs agree" % runs
     if verb == "pyraises":
         code, exc = rest
         p = subprocess.run(["/usr/bin/python3", "-c",
