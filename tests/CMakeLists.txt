@@ -75,6 +75,7 @@ add_subdirectory(physical)
 add_subdirectory(model)
 add_subdirectory(rings)
 add_subdirectory(gallery)
+add_subdirectory(resonance)
 add_subdirectory(reliability)
 
 add_executable(check_forced check/check_forced.cpp)

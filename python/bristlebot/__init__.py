@@ -138,7 +138,8 @@ class Derivation:
     """The series of a model to order K at a parameter point (the JSON of `bristlebot derive`).
 
     mean_velocity[j], omega_inv[p], forcing_amplitude[j], eta_of_r0[j]: exact
-    coefficients of the small parameter's powers; series[name][j]: the
+    coefficients of the small parameter's powers; constants[name][j]: those of a
+    resonant model's unknown constants (empty dict otherwise); series[name][j]: the
     harmonics (Harmonic) of order j of theta, w, n, f. *_values: the doubles
     (numpy arrays) when every parameter is numeric, else None.
     """
@@ -163,6 +164,12 @@ class Derivation:
             entries = doc.get(key, [])
             setattr(self, key, [_exact(e["exact"]) for e in entries])
             setattr(self, key + "_values", np.array([_value(e["value"]) for e in entries]) if self.numeric else None)
+        # A resonant model's unknown constants: name -> exact coefficients c_0..c_K
+        # (constants_values: name -> numpy array, when every parameter is numeric).
+        constants = doc.get("constants", {})
+        self.constants = {name: [_exact(e["exact"]) for e in entries] for name, entries in constants.items()}
+        self.constants_values = ({name: np.array([_value(e["value"]) for e in entries])
+                                  for name, entries in constants.items()} if self.numeric else None)
         first = doc.get("first_order_forcing", {})
         self.first_order_forcing = {key: _exact(first[key]) for key in ("rho_omega", "phi_omega") if key in first}
 
@@ -237,6 +244,7 @@ class Derivation:
                for key in ("mean_velocity", "omega_inv", "forcing_amplitude", "eta_of_r0")}
         out["series"] = {name: [[Harmonic(h.k, convert(h.cos), convert(h.sin), h.cos_value, h.sin_value) for h in order]
                                 for order in orders] for name, orders in self.series.items()}
+        out["constants"] = {name: [convert(v) for v in values] for name, values in self.constants.items()}
         out["parameters"] = {name: convert(v) for name, v in self.parameters.items()}
         out["first_order_forcing"] = {key: convert(v) for key, v in self.first_order_forcing.items()}
         return out

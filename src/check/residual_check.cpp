@@ -106,6 +106,13 @@ ResidualReport check_residual(const Derivation& d) {
             x = d_dtau(x, z);
         }
     }
+    for (const auto& c : m.constants()) {
+        ex x = 0;
+        const auto& coefficients = d.constants.at(c.name);
+        for (std::size_t j = 0; j <= K && j < coefficients.size(); ++j)
+            x += coefficients[j] * pow(m.small(), static_cast<int>(j));
+        series_of[c.symbol] = x;
+    }
     // Exact rings: every coefficient must vanish exactly. Floating rings (the
     // engine checks each order against a sound rounding bound itself): a
     // residual counts as zero when it is below tol * (1 + the largest

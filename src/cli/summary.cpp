@@ -189,6 +189,9 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
     } else {
         s.harmonics();
     }
+    for (const auto& c : m.constants())
+        s.section("constant   " + c.name + " = sum " + eta + "^j " + c.name + "_j:", d.constants.at(c.name),
+                  c.name + "_", "");
     if (m.reversal() && !d.omega_inv.empty()) {
         std::vector<GiNaC::ex> deltas;
         for (const GiNaC::ex& x : d.omega_inv) deltas.push_back(canonical_quotient(x));

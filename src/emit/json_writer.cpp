@@ -107,6 +107,13 @@ json to_json(const Derivation& d) {
     for (const auto& name : d.series_names) series[name] = series_json(d, d.series.at(name));
     j["series"] = series;
     j["mean_velocity"] = exact_list(d, d.mean_velocity, numeric_point);
+    // A resonant model's unknown constants (omitted without them, so that
+    // other models' documents are unchanged).
+    if (!d.model->constants().empty()) {
+        json constants = json::object();
+        for (const auto& c : d.model->constants()) constants[c.name] = exact_list(d, d.constants.at(c.name), numeric_point);
+        j["constants"] = constants;
+    }
     std::vector<ex> omega_inv;
     for (const ex& x : d.omega_inv) omega_inv.push_back(canonical_quotient(x));
     j["omega_inv"] = exact_list(d, omega_inv, numeric_point);

@@ -164,6 +164,12 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
     collect_forcing(engine, d);
     collect_operators(engine, d);
     const Model& m = *d.model;
+    for (std::size_t c = 0; c < m.constants().size(); ++c) {
+        auto& list = d.constants[m.constants()[c].name];
+        for (int j = 0; j <= d.order; ++j)
+            list.push_back(Ring::to_ex(Ring::real_part_times2(engine.constant(c, static_cast<std::size_t>(j))) *
+                                       ring.rational(1, 2)));
+    }
     if (m.velocity()) {
         const int v = m.function_index(*m.velocity());
         for (int j = 0; j <= d.order; ++j) {

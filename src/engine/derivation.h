@@ -79,6 +79,9 @@ struct Derivation {
     std::vector<std::string> series_names;
     SeriesTable series;
     std::vector<GiNaC::ex> mean_velocity;      // mean of velocity_j, j = 0..K
+    // Each unknown constant of the model (Model::constants) -> its
+    // coefficients c_0..c_K of small^0..small^K; empty without constants.
+    std::map<std::string, std::vector<GiNaC::ex>> constants;
     std::vector<GiNaC::ex> forcing_amplitude;  // r_j, j = 0..K
     std::vector<GiNaC::ex> eta_of_r0;          // coefficient of r0^j in eta(r0)
     std::vector<GiNaC::ex> omega_inv;          // coefficient of eta^p in the reversal value

@@ -19,6 +19,12 @@ ExpressionGraph::ExpressionGraph(const Model& model) : model_(model) {
             zero_order_[sym] = value;
         }
     }
+    // The unknown constants are series too: Function nodes numbered after
+    // the model's functions, constant in tau (derivative 0 only).
+    for (const auto& c : model.constants()) {
+        function_symbols_.append(c.symbol);
+        zero_order_[c.symbol] = c.zero_order;
+    }
     for (std::size_t i = 0; i < model.equations().size(); ++i) {
         const ex rewritten = model.angles_to_tangent(model.equations()[i]);
         equation_ex_.push_back(rewritten);
@@ -127,6 +133,12 @@ int ExpressionGraph::compile(const ex& e) {
                     n.derivative = m;
                     return add_node(n, e);
                 }
+        const int c = model_.constant_index(ex_to<symbol>(e).get_name());
+        if (c >= 0 && e.is_equal(model_.constants()[static_cast<std::size_t>(c)].symbol)) {
+            GraphNode n{NodeOp::Function};
+            n.function = constant_function(c);
+            return add_node(n, e);
+        }
         throw InternalError("unexpected symbol " + model_.user_string(e));
     }
     if (is_a<add>(e)) {

@@ -72,6 +72,11 @@ public:
     const std::vector<int>& equations() const { return equations_; }
     int output(const std::string& name) const;
     int ansatz(int function) const;  // root of an ansatz's fixed part, or -1
+    // The function index of unknown constant c (Model::constants): after
+    // the model's functions, so the evaluator's series of functions holds
+    // the constants' series too.
+    int constant_function(int c) const { return static_cast<int>(model_.functions().size()) + c; }
+    std::size_t series_count() const { return model_.functions().size() + model_.constants().size(); }
 
     // The model expression (angles rewritten through the tangent, 'let's
     // substituted) of equation i / output `name`: the source for the

@@ -25,6 +25,7 @@
 #include "series/zero_test.h"
 #include "solve/adjugate.h"
 #include "solve/harmonic_operator.h"
+#include "solve/solvability.h"
 
 #include <cln/float.h>
 #include <cln/real.h>
@@ -115,8 +116,8 @@ public:
           magnitude_ring_(ring_.values()) {
         if constexpr (floating) magnitude_evaluator_.emplace(graph_, magnitude_ring_);
         const Model& m = graph.model();
-        functions_.resize(m.functions().size());
-        magnitudes_.resize(m.functions().size());
+        functions_.resize(graph.series_count());
+        magnitudes_.resize(graph.series_count());
         for (std::size_t f = 0; f < m.functions().size(); ++f)
             if (!m.functions()[f].unknown)
                 ansatz_mask_.emplace(f, graph.dependencies(graph.ansatz(static_cast<int>(f))));
@@ -124,8 +125,12 @@ public:
     }
 
     // Solves orders up to K (continuing from where the last call stopped).
+    // A resonant model solves order K + 1 as well: its conditions fix the
+    // kernel components of order K (and the last coefficients of the
+    // constants that enter one order late), so that orders 0..K are final.
     void solve_to(std::size_t K) {
-        while (order_ < static_cast<long>(K)) step();
+        const long last = static_cast<long>(K) + (graph_.model().resonant() ? 1 : 0);
+        while (order_ < last) step();
     }
     long order() const { return order_; }
 
@@ -137,6 +142,9 @@ public:
     // bound R every harmonic is solved. Returns R.
     // Call before solving.
     std::optional<long> want_means_only(std::size_t K) {
+        // A resonant model's zero order has harmonics: the growth rates
+        // (which assume a constant zero order) do not apply; solve in full.
+        if (graph_.model().resonant()) return std::nullopt;
         means_rate_ = harmonic_growth_rate(graph_);
         means_order_ = static_cast<long>(K);
         // The graph's nodes too are formed only up to the harmonics that
@@ -156,6 +164,12 @@ public:
     const HarmonicOperator& harmonic_operator() const { return operator_; }
     // Coefficient of small^j of model function f (unknown or ansatz).
     const Poly& function(std::size_t f, std::size_t j) const { return functions_[f][j]; }
+    // Coefficient of small^j of unknown constant c (Model::constants), j <= order().
+    const Elem& constant(std::size_t c, std::size_t j) const {
+        static const Elem zero = Ring::zero();
+        const Poly& p = functions_[graph_.model().functions().size() + c][j];
+        return p.size() ? p[0] : zero;
+    }
     const Poly& output(const std::string& name, std::size_t j) const {
         return evaluator_.coefficient(graph_.output(name), j);
     }
@@ -171,11 +185,21 @@ private:
     void step() {
         const std::size_t j = static_cast<std::size_t>(++order_);
         const Model& m = graph_.model();
+        if (j == 0 && m.resonant()) setup_resonance();
+        for (std::size_t c = 0; c < m.constants().size(); ++c) {
+            const std::size_t f = m.functions().size() + c;
+            functions_[f].resize(j + 1);
+            magnitudes_[f].resize(j + 1);
+            if (j == 0) {
+                functions_[f][0] = constant_poly(m.constants()[c].zero_order);
+                if constexpr (floating) magnitudes_[f][0] = magnitude_poly(functions_[f][0]);
+            }
+        }
         for (std::size_t f = 0; f < m.functions().size(); ++f) {
             functions_[f].resize(j + 1);
             magnitudes_[f].resize(j + 1);
             if (m.functions()[f].unknown) {
-                functions_[f][j] = j == 0 ? constant_poly(m.functions()[f].zero_order) : Poly();
+                functions_[f][j] = j == 0 ? zero_order_poly(m.functions()[f].zero_order) : Poly();
                 if constexpr (floating)
                     magnitudes_[f][j] = j == 0 ? magnitude_poly(functions_[f][j]) : TrigPoly<MagnitudeRing>();
             } else {
@@ -191,6 +215,7 @@ private:
         if constexpr (floating) majorant().evaluate(j, magnitudes_);
         if (j > 0) {
             check_resonances(j);
+            if (m.resonant()) solve_solvability(j);
             solve_order(j);
         }
         check_order(j);
@@ -199,6 +224,18 @@ private:
     Poly constant_poly(const GiNaC::ex& value) const {
         Poly p;
         p.grow_to(0) = ring_.constant(value);
+        p.trim();
+        return p;
+    }
+    // An unknown's zero-order value, a trigonometric polynomial (a_k cos k tau
+    // + b_k sin k tau -> X_k = (a_k - i b_k)/2).
+    Poly zero_order_poly(const GiNaC::ex& value) const {
+        const Model& m = graph_.model();
+        if (!value.has(m.tau())) return constant_poly(value);
+        Poly p;
+        for (const auto& [k, ab] : m.harmonics_of(value))
+            p.grow_to(static_cast<std::size_t>(k)) =
+                ring_.constant(k == 0 ? ab.first : (ab.first - GiNaC::I * ab.second) / 2);
         p.trim();
         return p;
     }
@@ -220,7 +257,8 @@ private:
     // The harmonics that can occur at order j: k <= max(1, h) * j.
     void check_resonances(std::size_t j) {
         const std::size_t h = std::max<std::size_t>(1, static_cast<std::size_t>(graph_.model().max_written_harmonic()));
-        for (std::size_t k = 0; k <= h * j; ++k) check_harmonic(static_cast<int>(k));
+        for (std::size_t k = 0; k <= h * j; ++k)
+            if (!resonant_harmonic(k)) check_harmonic(static_cast<int>(k));
     }
 
     // In every ring, singular means det L(k) = 0 proved at the exact point
@@ -252,7 +290,9 @@ private:
                               d + ", so no term fixes the mean)");
         throw EngineError(m.source() + ": resonance at harmonic " + std::to_string(k) + ": " + d +
                           ", so the periodic solution is not unique (harmonics up to " +
-                          std::to_string(std::max(1, m.max_written_harmonic())) + "*order are checked)");
+                          std::to_string(std::max(1, m.max_written_harmonic())) + "*order are checked)" +
+                          (m.resonant() ? "; a resonant harmonic needs 'normalize' statements for its kernel components"
+                                        : ""));
     }
 
     void solve_order(std::size_t j) {
@@ -263,7 +303,7 @@ private:
         typename GraphEvaluator<MagnitudeRing>::FunctionSeries magnitude_delta(
             functions_.size(), std::vector<TrigPoly<MagnitudeRing>>(j + 1));
         for (std::size_t k = 0; k < count; ++k) {
-            if (!wanted(j, k)) continue;
+            if (!wanted(j, k) || resonant_harmonic(k)) continue;
             const int kk = static_cast<int>(k);
             const OperatorLayout layout = operator_.layout(kk);
             std::vector<Elem> rhs;
@@ -351,6 +391,7 @@ private:
                 const double size = floating ? majorant().coefficient(graph_.equations()[i], j)[k] : 0.0;
                 if (!nonzero(e[k], size)) continue;
                 const std::string at = m.source() + ":" + std::to_string(m.equation_line(i)) + ": ";
+                if (j > 0 && resonant_harmonic(k)) unsolvable(i, j, k, e[k]);
                 if (j == 0)
                     throw EngineError(at + "the zero-order values do not solve this equation (its order-0 value is " +
                                       m.user_string(zero_order_value(e)) + ", not 0)");
@@ -370,6 +411,270 @@ private:
                                         t.output + " at order " + std::to_string(j));
             }
         }
+    }
+
+    // --- Resonance (Lindstedt-Poincare; docs/engine.md, "Resonance") ---
+    //
+    // The resonant harmonics are those the normalizations name; at each
+    // L(k) must vanish (every equation's harmonic-k component is then left
+    // to the solvability conditions). The real conditions are the cos and
+    // sin parts of every row at every resonant k (only cos at k = 0). The
+    // unknowns of order j are
+    //   the coefficient c_j of each constant with a given zero order,
+    //   c_(j-1) of each constant without one (it enters with a factor of the
+    //   small parameter),
+    //   the kernel components of order j - 1 that no normalization fixes
+    //   (from order 2 on: those of order 0 are the model's, checked at order 1).
+    // Their effects on the conditions are measured on copies of the
+    // evaluation (the conditions are linear in them: below), at orders 1, 2
+    // and 3; from order 3 on the effect of each is the same at every order
+    // (c_j through dE/dc at order 0, c_(j-1) and the kernel of order j-1
+    // through dE/dc and dE/dx at order 1, which orders 0 and 1 fix), so the
+    // matrix measured at order 3 serves every later order. At orders 1 and 2
+    // a term quadratic in the unknowns could enter; the exact check of every
+    // order (check_order) then finds the conditions unmet, as for any other
+    // violated assumption, and the model is refused.
+    struct Condition {
+        std::size_t row;  // a row of L(k): an equation, then the tuned outputs
+        std::size_t k;
+        bool sine;
+    };
+    struct Unknown {
+        std::size_t series;  // index into functions_ (functions, then constants)
+        std::size_t k;
+        bool sine;
+        int delay;  // the coefficient solved at order j is that of order j - delay
+        std::string name;
+    };
+
+    bool resonant_harmonic(std::size_t k) const { return resonant_.count(k) > 0; }
+
+    std::string describe(std::size_t series, std::size_t k, bool sine) const {
+        const Model& m = graph_.model();
+        if (series >= m.functions().size()) return "constant " + m.constants()[series - m.functions().size()].name;
+        const std::string trig = k == 0 ? "mean" : std::string(sine ? "sin(" : "cos(") +
+                                                       (k == 1 ? "" : std::to_string(k) + "*") + "tau) component";
+        return "the " + trig + " of " + m.functions()[series].name;
+    }
+    std::string list(const std::vector<Unknown>& u) const {
+        std::string out;
+        for (std::size_t i = 0; i < u.size(); ++i) out += (i ? ", " : "") + u[i].name;
+        return out;
+    }
+
+    void setup_resonance() {
+        const Model& m = graph_.model();
+        for (const Normalization& n : m.normalizations()) resonant_.insert(static_cast<std::size_t>(n.harmonic));
+        if (resonant_.empty())
+            throw EngineError(m.source() + ": constant " + m.constants().front().name +
+                              ": no 'normalize' statement names a resonant harmonic, so no solvability condition "
+                              "can fix the constants");
+        std::vector<Unknown> kernel;
+        for (std::size_t k : resonant_) {
+            const int kk = static_cast<int>(k);
+            const GiNaC::matrix L = operator_.matrix(kk);
+            for (unsigned r = 0; r < L.rows(); ++r)
+                for (unsigned c = 0; c < L.cols(); ++c) {
+                    const Elem e = ring_.constant(L(r, c));
+                    bool zero = Ring::is_zero(e);
+                    if constexpr (floating) zero = zero || magnitude(e) <= 64.0 * unit_roundoff(ring_);
+                    if (!zero)
+                        throw EngineError(m.source() + ": normalize: harmonic " + std::to_string(k) +
+                                          " is not resonant: the zero-order operator L(" + std::to_string(k) +
+                                          ") has the entry " + m.user_string(L(r, c)) +
+                                          " (a normalization fixes a kernel component, which exists only where "
+                                          "L(k) = 0)");
+                }
+            const OperatorLayout layout = operator_.layout(kk);
+            for (std::size_t r = 0; r < L.rows(); ++r) {
+                conditions_.push_back({r, k, false});
+                if (k > 0) conditions_.push_back({r, k, true});
+            }
+            for (int f : layout.columns)
+                for (bool sine : {false, true}) {
+                    if (k == 0 && sine) continue;
+                    bool fixed = false;
+                    for (const Normalization& n : m.normalizations())
+                        fixed = fixed || (m.function_index(n.function) == f && static_cast<std::size_t>(n.harmonic) == k &&
+                                          n.sine == sine);
+                    if (!fixed)
+                        kernel.push_back({static_cast<std::size_t>(f), k, sine, 1,
+                                          describe(static_cast<std::size_t>(f), k, sine)});
+                }
+        }
+        for (const Normalization& n : m.normalizations()) {
+            const int f = m.function_index(n.function);
+            const auto cols = operator_.layout(n.harmonic).columns;
+            if (std::find(cols.begin(), cols.end(), f) == cols.end())
+                throw InternalError("normalized function is not a column of L(k)");
+        }
+        for (std::size_t c = 0; c < m.constants().size(); ++c) {
+            const std::size_t series = m.functions().size() + c;
+            const int delay = m.constants()[c].zero_order_given ? 0 : 1;
+            first_unknowns_.push_back({series, 0, false, delay, describe(series, 0, false)});
+        }
+        later_unknowns_ = first_unknowns_;
+        later_unknowns_.insert(later_unknowns_.end(), kernel.begin(), kernel.end());
+        const std::size_t rows = conditions_.size(), n = later_unknowns_.size();
+        std::string harmonics;
+        for (std::size_t k : resonant_) harmonics += (harmonics.empty() ? "" : ", ") + std::to_string(k);
+        const std::string count = std::to_string(rows) + " solvability condition" + (rows == 1 ? "" : "s") +
+                                  " (harmonic" + (resonant_.size() == 1 ? " " : "s ") + harmonics + ") for " +
+                                  std::to_string(n) + " unknown" + (n == 1 ? "" : "s") + " at each order (" +
+                                  list(later_unknowns_) + ")";
+        if (n > rows)
+            throw EngineError(m.source() + ": normalizations missing: " + count +
+                              "; fix the extra kernel components with 'normalize' statements");
+        // Fewer unknowns than conditions is allowed: a symmetry can make some
+        // conditions hold identically (the sin(tau) conditions of a
+        // conservative oscillator); the conditions left over are checked at
+        // every order, and unmet ones refuse the model (unsolvable).
+    }
+
+    // The real condition values of order j from an evaluation.
+    std::vector<Elem> condition_values(const GraphEvaluator<Ring>& ev, std::size_t j) const {
+        const auto i = ring_.constant(GiNaC::I);
+        std::vector<Elem> out;
+        for (const Condition& c : conditions_) {
+            const OperatorLayout layout = operator_.layout(static_cast<int>(c.k));
+            const std::size_t eqs = graph_.equations().size();
+            const int node =
+                c.row < eqs ? graph_.equations()[c.row] : graph_.output(layout.tuned_outputs[c.row - eqs]);
+            const Poly& p = ev.coefficient(node, j);
+            const Elem x = c.k < p.size() ? p[c.k] : Ring::zero();
+            out.push_back(Ring::real_part_times2(c.sine ? i * x : x));
+        }
+        return out;
+    }
+
+    // X_k of a real value u of component (k, sine): cos -> u/2, sin -> -i u/2, mean -> u.
+    Elem harmonic_of(const Elem& u, std::size_t k, bool sine) const {
+        if (k == 0) return u;
+        return u * ring_.constant(sine ? -GiNaC::I / 2 : GiNaC::ex(1) / 2);
+    }
+
+    // Re-evaluates order j after the coefficients of order j - 1 (and j)
+    // changed by delta: order j - 1 changes linearly (GraphEvaluator::correct;
+    // order 0 is evaluated again), order j is evaluated again.
+    template <class Evaluator, class Series>
+    static void reevaluate(Evaluator& ev, std::size_t j, const Series& functions, const Series& delta) {
+        if (j == 1)
+            ev.evaluate(0, functions);
+        else
+            ev.correct(j - 1, delta);
+        ev.evaluate(j, functions);
+    }
+
+    // The effect of each unknown on the conditions at order j (j = 1, 2, 3).
+    std::vector<std::vector<Elem>> measure(std::size_t j, const std::vector<Unknown>& unknowns) const {
+        const std::vector<Elem> base = condition_values(evaluator_, j);
+        std::vector<std::vector<Elem>> columns;
+        for (const Unknown& u : unknowns) {
+            auto functions = functions_;
+            typename GraphEvaluator<Ring>::FunctionSeries delta(functions_.size(), std::vector<Poly>(j + 1));
+            const std::size_t slot = j - static_cast<std::size_t>(u.delay);
+            const Elem unit = harmonic_of(ring_.rational(1, 1), u.k, u.sine);
+            functions[u.series][slot].grow_to(u.k) = functions[u.series][slot][u.k] + unit;
+            delta[u.series][slot].grow_to(u.k) = unit;
+            GraphEvaluator<Ring> probe = evaluator_;
+            if (slot == j)
+                probe.evaluate(j, functions);
+            else
+                reevaluate(probe, j, functions, delta);
+            const std::vector<Elem> moved = condition_values(probe, j);
+            columns.emplace_back();
+            for (std::size_t r = 0; r < base.size(); ++r) columns.back().push_back(Ring::reduce(moved[r] - base[r]));
+        }
+        return columns;
+    }
+
+    void solve_solvability(std::size_t j) {
+        const Model& m = graph_.model();
+        const std::vector<Unknown>& unknowns = j == 1 ? first_unknowns_ : later_unknowns_;
+        if (j <= 3) {
+            auto inverse = invert_solvability(ring_, measure(j, unknowns), conditions_.size(), unit_roundoff(ring_),
+                                              [](const Elem& x) { return magnitude(x); });
+            if (!inverse)
+                throw EngineError(m.source() + ": the solvability conditions at order " + std::to_string(j) +
+                                  " do not determine " + list(unknowns) +
+                                  " (their matrix is singular: these unknowns do not enter the resonant harmonics "
+                                  "independently)");
+            inverse_ = std::move(*inverse);
+        }
+        if (unknowns.empty()) return;
+        const std::vector<Elem> R = condition_values(evaluator_, j);
+        std::vector<double> R_magnitude;
+        if constexpr (floating) {
+            for (const Condition& c : conditions_) {
+                const std::size_t eqs = graph_.equations().size();
+                const OperatorLayout layout = operator_.layout(static_cast<int>(c.k));
+                const int node =
+                    c.row < eqs ? graph_.equations()[c.row] : graph_.output(layout.tuned_outputs[c.row - eqs]);
+                const auto& p = majorant().coefficient(node, j);
+                R_magnitude.push_back(2.0 * (c.k < p.size() ? p[c.k] : 0.0));
+            }
+        }
+        typename GraphEvaluator<Ring>::FunctionSeries delta(functions_.size(), std::vector<Poly>(j + 1));
+        typename GraphEvaluator<MagnitudeRing>::FunctionSeries magnitude_delta(
+            functions_.size(), std::vector<TrigPoly<MagnitudeRing>>(j + 1));
+        bool lower = false, changed = false;
+        for (std::size_t u = 0; u < unknowns.size(); ++u) {
+            Elem value = Ring::zero();
+            double bound = 0;
+            for (std::size_t r = 0; r < inverse_.rows.size(); ++r) {
+                const std::size_t row = inverse_.rows[r];
+                if (!Ring::is_zero(R[row]) && !Ring::is_zero(inverse_.S[u][r])) value = value + inverse_.S[u][r] * R[row];
+                if constexpr (floating) bound += magnitude(inverse_.S[u][r]) * R_magnitude[row];
+            }
+            if (Ring::is_zero(value)) continue;
+            const Unknown& x = unknowns[u];
+            const std::size_t slot = j - static_cast<std::size_t>(x.delay);
+            const Elem h = Ring::reduce(harmonic_of(Ring::reduce(value), x.k, x.sine));
+            functions_[x.series][slot].grow_to(x.k) = functions_[x.series][slot][x.k] + h;
+            delta[x.series][slot].grow_to(x.k) = h;
+            if constexpr (floating) {
+                const double mag = std::max(magnitude(h), bound);
+                magnitudes_[x.series][slot].grow_to(x.k) = magnitudes_[x.series][slot][x.k] + mag;
+                magnitude_delta[x.series][slot].grow_to(x.k) = mag;
+            }
+            lower = lower || slot < j;
+            changed = true;
+        }
+        if (!changed) return;
+        for (auto& f : functions_) f[j].trim(), f[j - 1].trim();
+        if (lower) {
+            reevaluate(evaluator_, j, functions_, delta);
+            if constexpr (floating) reevaluate(majorant(), j, magnitudes_, magnitude_delta);
+            if (j == 1) check_order(0);  // a constant without a zero order must not enter order 0
+        } else {
+            evaluator_.correct(j, delta);
+            if constexpr (floating) majorant().correct(j, magnitude_delta);
+        }
+    }
+
+    // A condition that the solve leaves unmet: at order 1 the model's
+    // zero-order values (an amplitude, a kernel component, a constant) are
+    // wrong; later, the conditions contradict each other.
+    [[noreturn]] void unsolvable(std::size_t i, std::size_t j, std::size_t k, const Elem& x) const {
+        const Model& m = graph_.model();
+        const auto im = ring_.constant(GiNaC::I);
+        const GiNaC::ex cos_part = Ring::to_ex(Ring::real_part_times2(x));
+        const GiNaC::ex sin_part = Ring::to_ex(Ring::real_part_times2(im * x));
+        std::string what;
+        const bool cos_nonzero = floating ? magnitude(Ring::real_part_times2(x)) > magnitude(Ring::real_part_times2(im * x))
+                                          : !Ring::is_zero(Ring::real_part_times2(x));
+        const GiNaC::ex value = k == 0 ? cos_part / 2 : cos_nonzero ? cos_part : sin_part;
+        const std::string component = k == 0 ? "mean" : std::string(cos_nonzero ? "cos(" : "sin(") +
+                                                          (k == 1 ? "" : std::to_string(k) + "*") + "tau) component";
+        const std::string at = m.source() + ":" + std::to_string(m.equation_line(i)) + ": ";
+        if (j == 1)
+            throw EngineError(at + "the zero-order values do not satisfy the solvability condition at order 1: the " +
+                              component + " of equation " + std::to_string(i + 1) + " is " + m.user_string(value) +
+                              ", not 0 (a wrong zero-order amplitude or constant?)");
+        throw EngineError(at + "inconsistent solvability conditions at order " + std::to_string(j) + ": the " +
+                          component + " of equation " + std::to_string(i + 1) + " is " + m.user_string(value) +
+                          " after the unknowns are solved, not 0 (the conditions are not linear in them, or "
+                          "contradict each other)");
     }
 
     bool wanted(std::size_t j, std::size_t k) const {
@@ -496,6 +801,12 @@ private:
     std::size_t widest_sum_ = 0;
     std::map<std::size_t, std::vector<bool>> ansatz_mask_;
     std::map<int, Solver> solvers_;
+    // Resonance: the resonant harmonics, the conditions, the unknowns of
+    // order 1 and of the later orders, and the current -A^{-1}.
+    std::set<std::size_t> resonant_;
+    std::vector<Condition> conditions_;
+    std::vector<Unknown> first_unknowns_, later_unknowns_;
+    SolvabilityInverse<Ring> inverse_;
     std::set<int> checked_;
     long order_ = -1;
     std::optional<long> means_rate_;  // want_means_only: R and K

@@ -268,6 +268,37 @@ private:
             if (k == "output") m_.outputs_.push_back(Output{n, 0});
         } else if (k == "equation") {
             c.rest();
+        } else if (k == "constant") {
+            const std::string n = c.name("a constant name");
+            ConstantDecl d;
+            d.name = n;
+            d.symbol = realsymbol(n);
+            d.zero_order_given = c.accept("=");
+            if (d.zero_order_given) c.rest();
+            c.end();
+            declare_name(n, s.line, "constant");
+            m_.constants_.push_back(d);
+            m_.table_[n] = d.symbol;
+            constant_lines_.push_back(s.line);
+        } else if (k == "normalize") {
+            Normalization nz;
+            nz.function = c.name("an unknown's name");
+            if (c.accept("sin"))
+                nz.sine = true;
+            else if (c.accept("cos"))
+                nz.sine = false;
+            else
+                fail(s.line, "normalize " + nz.function + ": expected 'sin' or 'cos' (the component fixed)");
+            const long h = c.integer();
+            if (h > ModelLimits::max_harmonic)
+                fail(s.line, "normalize: the harmonic is larger than " + std::to_string(ModelLimits::max_harmonic));
+            nz.harmonic = static_cast<int>(h);
+            if (nz.harmonic == 0 && nz.sine)
+                fail(s.line, "normalize " + nz.function + ": harmonic 0 has no sine component (write 'cos 0')");
+            c.expect("=");
+            c.rest();
+            m_.normalizations_.push_back(nz);
+            normalization_lines_.push_back(s.line);
         } else if (k == "tune") {
             Tuning t;
             t.function = c.name("an ansatz name");
@@ -328,7 +359,7 @@ private:
         } else {
             fail(s.line, "unknown statement " + quote(k) +
                              " (statements: model, small, parameter, angle, let, unknown, ansatz, equation, output, "
-                             "tune, velocity, forcing, reversal, errata, example)");
+                             "constant, normalize, tune, velocity, forcing, reversal, errata, example)");
         }
     }
 
@@ -383,9 +414,15 @@ private:
             const ex e = parse(text, s.line);
             FunctionDecl& f = m_.functions_[static_cast<std::size_t>(m_.function_index(n))];
             if (f.unknown) {
-                if (depends_on_functions(e) || e.has(m_.small_) || e.has(m_.tau_))
-                    fail(s.line,
-                         "unknown " + n + ": the zero-order value must be a constant (parameters and numbers only)");
+                if (depends_on_functions(e) || e.has(m_.small_) || has_constant(e))
+                    fail(s.line, "unknown " + n +
+                                     ": the zero-order value must be a trigonometric polynomial in tau with parameters "
+                                     "and numbers as coefficients");
+                if (!m_.trigonometric_polynomial(e))
+                    fail(s.line, "unknown " + n +
+                                     ": the zero-order value must be a sum of terms c, c*cos(k*tau) and c*sin(k*tau) "
+                                     "(c: parameters and numbers), found " +
+                                     quote(canonical_string(e)));
                 f.zero_order = e;
             } else {
                 if (depends_on_functions(e))
@@ -395,6 +432,23 @@ private:
                                      m_.small_.get_name() + ")");
                 f.fixed_part = e;
             }
+        } else if (k == "constant") {
+            const std::string n = c.name("");
+            if (c.accept("=")) {
+                const ex e = parse(c.rest(), s.line);
+                if (depends_on_functions(e) || e.has(m_.small_) || e.has(m_.tau_) || has_constant(e))
+                    fail(s.line, "constant " + n + ": the zero-order value must be parameters and numbers only");
+                m_.constants_[static_cast<std::size_t>(m_.constant_index(n))].zero_order = e;
+            }
+        } else if (k == "normalize") {
+            c.name("");
+            if (!c.accept("sin")) c.accept("cos");
+            c.integer();
+            c.expect("=");
+            const ex e = parse(c.rest(), s.line);
+            if (depends_on_functions(e) || e.has(m_.small_) || e.has(m_.tau_) || has_constant(e))
+                fail(s.line, "normalize: the value must be parameters and numbers only");
+            m_.normalizations_[normalization_index_++].zero_order_value = e;
         } else if (k == "equation") {
             m_.equations_.push_back(parse(c.rest(), s.line));
             m_.equation_lines_.push_back(s.line);
@@ -440,6 +494,7 @@ private:
                 fail(line, "tune: output " + t.output + " does not depend on ansatz " + t.function +
                                " (directly or through the equations), so tuning " + t.function + " cannot fix it");
         }
+        check_resonance_statements();
         if (m_.velocity_ && !m_.function(*m_.velocity_))
             fail(velocity_line_, "velocity: '" + *m_.velocity_ + "' is not a function (unknown or ansatz)");
         if (m_.forcing_ && !m_.output(*m_.forcing_) && !m_.function(*m_.forcing_))
@@ -465,6 +520,44 @@ private:
                 fail(example_line_, std::string("example: ") + e.what());
             }
         }
+    }
+
+    // Normalizations name unknowns, each component at most once, and agree
+    // with the unknown's zero-order value; constants appear in the equations.
+    void check_resonance_statements() const {
+        for (std::size_t i = 0; i < m_.normalizations_.size(); ++i) {
+            const Normalization& n = m_.normalizations_[i];
+            const int line = normalization_lines_[i];
+            const FunctionDecl* f = m_.function(n.function);
+            if (!f || !f->unknown) fail(line, "normalize: '" + n.function + "' is not an unknown");
+            const std::string component = std::string(n.sine ? "sin" : "cos") + " " + std::to_string(n.harmonic);
+            for (std::size_t e = 0; e < i; ++e) {
+                const Normalization& o = m_.normalizations_[e];
+                if (o.function == n.function && o.harmonic == n.harmonic && o.sine == n.sine)
+                    fail(line, "normalize: " + n.function + " " + component + " is already normalized (line " +
+                                   std::to_string(normalization_lines_[e]) + ")");
+            }
+            const auto h = m_.harmonics_of(f->zero_order);
+            const auto it = h.find(n.harmonic);
+            const ex written = it == h.end() ? ex(0) : n.sine ? it->second.second : it->second.first;
+            if (!normal(written - n.zero_order_value).is_zero())
+                fail(line, "normalize: the " + component + " component of " + n.function + " at order 0 is " +
+                               quote(canonical_string(written)) + " in its 'unknown' statement, not " +
+                               quote(canonical_string(n.zero_order_value)));
+        }
+        for (std::size_t i = 0; i < m_.constants_.size(); ++i) {
+            bool used = false;
+            for (const ex& e : m_.equations_) used = used || e.has(m_.constants_[i].symbol);
+            if (!used)
+                fail(constant_lines_[i], "constant " + m_.constants_[i].name +
+                                             " does not appear in any equation, so no condition can fix it");
+        }
+    }
+
+    bool has_constant(const ex& e) const {
+        for (const auto& c : m_.constants_)
+            if (e.has(c.symbol)) return true;
+        return false;
     }
 
     // Whether `e` depends on function f, directly or through an unknown whose
@@ -558,7 +651,8 @@ private:
     std::string file_;
     std::map<std::string, int> declared_;  // name -> line
     std::map<std::string, Let> lets_;
-    std::vector<int> tuning_lines_;
+    std::vector<int> tuning_lines_, constant_lines_, normalization_lines_;
+    std::size_t normalization_index_ = 0;
     int small_line_ = 0, velocity_line_ = 0, forcing_line_ = 0, reversal_line_ = 0, example_line_ = 0;
 };
 
@@ -595,6 +689,61 @@ int Model::function_index(const std::string& name) const {
     for (std::size_t i = 0; i < functions_.size(); ++i)
         if (functions_[i].name == name) return static_cast<int>(i);
     return -1;
+}
+
+int Model::constant_index(const std::string& name) const {
+    for (std::size_t i = 0; i < constants_.size(); ++i)
+        if (constants_[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+bool Model::trigonometric_polynomial(const ex& e) const {
+    const ex x = expand(e);
+    for (const ex& term : is_a<add>(x) ? x : ex(lst{x})) {
+        int trig = 0;
+        for (const ex& f : is_a<mul>(term) ? term : ex(lst{term})) {
+            if (!f.has(tau_)) continue;
+            if (!(is_ex_the_function(f, sin) || is_ex_the_function(f, cos))) return false;
+            ++trig;
+        }
+        if (trig > 1) return false;
+    }
+    return true;
+}
+
+std::map<int, std::pair<ex, ex>> Model::harmonics_of(const ex& e) const {
+    std::map<int, std::pair<ex, ex>> out;
+    const ex x = expand(e);
+    for (const ex& term : is_a<add>(x) ? x : ex(lst{x})) {
+        ex coefficient = 1;
+        int k = 0;
+        bool sine = false;
+        for (const ex& f : is_a<mul>(term) ? term : ex(lst{term})) {
+            if (!f.has(tau_)) {
+                coefficient *= f;
+                continue;
+            }
+            // sin/cos(k tau), k an integer (the language's rule); sin(-k tau) = -sin(k tau).
+            const numeric n = ex_to<numeric>(expand(f.op(0)).coeff(tau_, 1));
+            k = static_cast<int>(abs(n).to_long());
+            sine = is_ex_the_function(f, sin);
+            if (sine && n.is_negative()) coefficient = -coefficient;
+        }
+        auto& h = out[k];
+        if (h.first.is_zero() && h.second.is_zero()) h = {0, 0};
+        if (sine)
+            h.second += coefficient;
+        else
+            h.first += coefficient;
+    }
+    for (auto it = out.begin(); it != out.end();) {
+        it->second = {normal(it->second.first), normal(it->second.second)};
+        if (it->second.first.is_zero() && it->second.second.is_zero())
+            it = out.erase(it);
+        else
+            ++it;
+    }
+    return out;
 }
 
 const Output* Model::output(const std::string& name) const {

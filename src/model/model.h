@@ -36,8 +36,39 @@ struct AngleParameter {
 struct FunctionDecl {
     std::string name;
     bool unknown = true;
-    GiNaC::ex zero_order;  // unknowns: constant value at order 0
+    // Unknowns: the value at order 0, a trigonometric polynomial in tau
+    // (parameters and numbers times cos/sin(k tau)); its non-constant
+    // harmonics must lie in the kernel of the zero-order operator (see
+    // Normalization).
+    GiNaC::ex zero_order;
     GiNaC::ex fixed_part;  // ansatz: expression in the small parameter and tau
+};
+
+// An unknown constant c = c_0 + s c_1 + s^2 c_2 + ... (s the small
+// parameter): a frequency, a characteristic value, a forcing level. Its
+// coefficients are fixed by the solvability conditions of the resonant
+// harmonics (Lindstedt-Poincare; docs/engine.md, "Resonance").
+struct ConstantDecl {
+    std::string name;
+    GiNaC::realsymbol symbol;
+    // c_0 as written in the file (parameters and numbers), when given
+    // (`constant omega = 1`): c_j is then fixed at order j. Without a value
+    // (`constant F`), c_0 is 0 as a starting value and c_j is fixed at
+    // order j + 1: the constant must enter the model with a factor of the
+    // small parameter (a forcing level, a detuning).
+    GiNaC::ex zero_order;
+    bool zero_order_given = true;
+};
+
+// Fixes one kernel component of `function` at every order: the
+// coefficient of cos(k tau) (sine = false) or sin(k tau) (sine = true) is
+// zero_order_value at order 0 and 0 at every order >= 1. Each harmonic a
+// normalization names is a resonant harmonic (det L(k) = 0).
+struct Normalization {
+    std::string function;  // an unknown
+    int harmonic = 1;      // k >= 0 (k = 0: the mean; then sine = false)
+    bool sine = true;
+    GiNaC::ex zero_order_value;  // parameters and numbers
 };
 
 struct Output {
@@ -91,6 +122,14 @@ public:
     int equation_line(std::size_t i) const { return equation_lines_[i]; }
     const std::vector<Output>& outputs() const { return outputs_; }
     const std::vector<Tuning>& tunings() const { return tunings_; }
+    // Unknown constants and the normalizations of the kernel components
+    // (both empty for a model without resonance).
+    const std::vector<ConstantDecl>& constants() const { return constants_; }
+    const std::vector<Normalization>& normalizations() const { return normalizations_; }
+    // Index of constant `name`, or -1.
+    int constant_index(const std::string& name) const;
+    // Whether the model declares resonant structure (constants or normalizations).
+    bool resonant() const { return !constants_.empty() || !normalizations_.empty(); }
     const std::optional<std::string>& velocity() const { return velocity_; }
     const std::optional<std::string>& forcing() const { return forcing_; }
     const GiNaC::ex& forcing_scale() const { return forcing_scale_; }
@@ -113,6 +152,12 @@ public:
     const FunctionDecl* function(const std::string& name) const;
     int function_index(const std::string& name) const;
     const Output* output(const std::string& name) const;
+    // Whether e (tau only in sin/cos(k tau)) is a sum of terms c, c cos(k tau),
+    // c sin(k tau) with c free of tau.
+    bool trigonometric_polynomial(const GiNaC::ex& e) const;
+    // Its harmonics k -> (a_k, b_k), e = sum_k a_k cos(k tau) + b_k sin(k tau)
+    // (b_0 = 0); zero harmonics omitted.
+    std::map<int, std::pair<GiNaC::ex, GiNaC::ex>> harmonics_of(const GiNaC::ex& e) const;
     // A parameter or angle tangent symbol by user-facing name, or nullptr.
     const GiNaC::realsymbol* parameter_symbol(const std::string& name) const;
     // All symbols by name (parameters, angle symbols, functions, small, 'let's).
@@ -140,6 +185,8 @@ private:
     std::vector<int> equation_lines_;
     std::vector<Output> outputs_;
     std::vector<Tuning> tunings_;
+    std::vector<ConstantDecl> constants_;
+    std::vector<Normalization> normalizations_;
     std::optional<std::string> velocity_;
     std::optional<std::string> forcing_;
     GiNaC::ex forcing_scale_ = 1;
