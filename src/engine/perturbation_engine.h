@@ -524,7 +524,7 @@ private:
                                   list(later_unknowns_) + ")";
         if (n > rows)
             throw EngineError(m.source() + ": normalizations missing: " + count +
-                              "; fix the extra kernel components with 'normalize' statements");
+                              ": fix the extra kernel components with 'normalize' statements");
         // Fewer unknowns than conditions is allowed: a symmetry can make some
         // conditions hold identically (the sin(tau) conditions of a
         // conservative oscillator); the conditions left over are checked at

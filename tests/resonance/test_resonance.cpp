@@ -47,12 +47,6 @@ bool equal(const ex& a, const ex& b) { return GiNaC::normal(a - b).is_zero(); }
 
 // Truncated power series with exact rational coefficients c[0..N).
 using Series = std::vector<numeric>;
-Series mul(const Series& a, const Series& b) {
-    Series r(a.size(), 0);
-    for (std::size_t i = 0; i < a.size(); ++i)
-        for (std::size_t j = 0; i + j < a.size(); ++j) r[i + j] += a[i] * b[j];
-    return r;
-}
 Series inverse(const Series& a) {  // a[0] != 0
     Series r(a.size(), 0);
     r[0] = 1 / a[0];
@@ -65,7 +59,8 @@ Series inverse(const Series& a) {  // a[0] != 0
 }
 
 // a_1(q) from the continued fraction of DLMF 28.6 (from 28.4.7):
-//   a = 1 + q - q^2 / (a - 9 - q^2 / (a - 25 - q^2 / (a - 49 - ...))),
+//   a = 1 + q + q^2 / (a - 9 - q^2 / (a - 25 - q^2 / (a - 49 - ...)))
+// (q A_3/A_1 = a - 1 - q and A_m/A_(m-2) = q/(a - m^2 - q A_(m+2)/A_m)),
 // iterated as a fixed point in exact truncated series: each pass fixes at
 // least one more coefficient, and a depth of N levels is exact through q^(2N).
 Series mathieu_a1_continued_fraction(std::size_t N) {
@@ -88,7 +83,7 @@ Series mathieu_a1_continued_fraction(std::size_t N) {
         Series updated(N, 0);
         updated[0] = 1;
         if (N > 1) updated[1] = 1;
-        for (std::size_t i = 0; i < N; ++i) updated[i] -= tail[i];
+        for (std::size_t i = 0; i < N; ++i) updated[i] += tail[i];
         a = updated;
     }
     return a;
