@@ -38,6 +38,63 @@ std::pair<double, double> fourier(const std::vector<double>& x, const std::vecto
     return {a * scale, b * scale};
 }
 
+// sum_{j <= K} eta^j c_j over the coefficients there are.
+double partial_sum(const std::vector<double>& c, double eta, int K) {
+    double sum = 0, power = 1;
+    for (int j = 0; j <= K && j < int(c.size()); ++j, power *= eta) sum += power * c[std::size_t(j)];
+    return sum;
+}
+
+// A periodic orbit of the compiled system, samples over the full
+// dimension (state, then constants), resonant or not.
+struct Orbit {
+    std::vector<double> u;  // at tau = 0
+    std::vector<double> t;
+    std::vector<std::vector<double>> samples;
+    double residual = 0, spectral_radius = 0;
+    int newton_iterations = 0;
+};
+
+Orbit solve_orbit(const CompiledRhs& rhs, std::size_t constants, const std::vector<FourierCondition>& conditions,
+                  const std::vector<double>& guess, const ShootingOptions& shooting) {
+    Orbit out;
+    if (constants == 0 && conditions.empty()) {
+        CompiledOrbit o = find_compiled_orbit(rhs, guess, shooting);
+        out.u = std::move(o.q);
+        out.t = std::move(o.t);
+        out.samples = std::move(o.samples);
+        out.residual = o.residual;
+        out.spectral_radius = o.spectral_radius;
+        out.newton_iterations = o.newton_iterations;
+        return out;
+    }
+    ResonantOrbit o = find_compiled_resonant_orbit(rhs, constants, conditions, guess, shooting);
+    const std::vector<double> c(o.u.end() - std::ptrdiff_t(constants), o.u.end());
+    for (auto& s : o.samples) s.insert(s.end(), c.begin(), c.end());
+    out.u = std::move(o.u);
+    out.t = std::move(o.t);
+    out.samples = std::move(o.samples);
+    out.residual = o.residual;
+    for (const auto& mu : o.floquet_multipliers) out.spectral_radius = std::max(out.spectral_radius, std::abs(mu));
+    out.newton_iterations = o.newton_iterations;
+    return out;
+}
+
+// The model's normalizations as conditions on the integrated orbit: the
+// coefficient's total value is its order-0 value (0 at every order above).
+std::vector<FourierCondition> normalization_conditions(const ModelSystem& system, const Derivation& d) {
+    const Model& m = system.model();
+    std::vector<FourierCondition> out;
+    for (const Normalization& nz : m.normalizations()) {
+        const std::size_t loc = system.locate(nz.function);
+        if (loc >= system.state().size())
+            throw ModelError("model '" + m.name() + "': verify cannot impose the normalization of " + nz.function +
+                             ", which enters without derivatives (it is not part of the integrated state)");
+        out.push_back({loc, nz.harmonic, nz.sine, d.value(nz.zero_order_value)});
+    }
+    return out;
+}
+
 }  // namespace
 
 Derivation derivation_at_point(std::shared_ptr<const Model> model, const ParameterPoint& point, int order) {
@@ -107,10 +164,28 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
         for (const auto& e : d.mean_velocity) mean_coefficients.push_back(d.value(e));
     }
 
+    // A resonant model: its constants are shooting unknowns too, fixed by
+    // its normalizations (numerics/resonant_orbit.h).
+    const bool resonant = m.resonant();
+    const std::vector<FourierCondition> conditions = resonant ? normalization_conditions(system, d) : std::vector<FourierCondition>{};
+    std::vector<std::vector<double>> constant_coefficients;
+    for (const std::string& c : system.constants()) {
+        const auto it = d.constants.find(c);
+        if (it == d.constants.end()) throw InternalError("verify: the derivation has no constant " + c);
+        std::vector<double> v;
+        for (const auto& e : it->second) v.push_back(d.value(e));
+        constant_coefficients.push_back(v);
+        // c_0 .. c_{L-1} known: the error of their sum is O(eta^L).
+        rep.errors.push_back({c, {}, {}, {}, double(v.size())});
+    }
+    rep.constants = system.constants();
+    const bool monodromy_check = resonant && system.linear_in_state();
+    if (monodromy_check) rep.errors.push_back({"|det(M - I)|", {}, {}, {}, 0.0});
+
     const std::size_t n = system.state().size();
     double scale = 1.0;  // max |unknown| over all orbits
     CompiledRhs smallest;
-    CompiledOrbit smallest_orbit;
+    Orbit smallest_orbit;
     for (std::size_t i = 0; i < opt.etas.size(); ++i) {
         const double eta = opt.etas[i];
         const std::string where = "model '" + m.name() + "' at " + rep.small + "=" + short_number(eta);
@@ -118,7 +193,11 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
         std::vector<double> guess;
         for (const auto& s : system.state())
             guess.push_back(ModelSystem::truncated(d, s.function, eta, K).value(0.0, s.derivative));
-        const CompiledOrbit o = in_context(where, [&] { return find_compiled_orbit(rhs, guess, opt.shooting); });
+        std::vector<double> constants_series;
+        for (const auto& v : constant_coefficients) constants_series.push_back(partial_sum(v, eta, K));
+        guess.insert(guess.end(), constants_series.begin(), constants_series.end());
+        const Orbit o =
+            in_context(where, [&] { return solve_orbit(rhs, system.constants().size(), conditions, guess, opt.shooting); });
 
         // Every unknown on the sample grid (algebraic ones from the program).
         const std::size_t samples = o.samples.size();
@@ -151,16 +230,36 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
         if (has_velocity) {
             const std::vector<double> v = unknown_samples(*m.velocity());
             const double measured = periodic_mean(v);
-            double series = 0, power = 1;
-            for (int j = 0; j <= K && j < int(mean_coefficients.size()); ++j, power *= eta)
-                series += power * mean_coefficients[std::size_t(j)];
+            const double series = partial_sum(mean_coefficients, eta, K);
             rep.mean_measured.push_back(measured);
             rep.mean_series.push_back(series);
-            rep.errors.back().error.push_back(std::abs(measured - series));
+            rep.errors[row++].error.push_back(std::abs(measured - series));
+        }
+        for (std::size_t c = 0; c < constants_series.size(); ++c) {
+            const double measured = o.u[n + c];
+            const double series = partial_sum(constant_coefficients[c], eta, K);
+            scale = std::max(scale, std::abs(measured));
+            rep.errors[row++].error.push_back(std::abs(measured - series));
+        }
+        if (monodromy_check) {
+            // At the series' constants the monodromy matrix of the linear
+            // system has the multiplier 1 the series' 2pi-periodic solution
+            // predicts, up to the series error: det(M - I) = O(eta^(K+1)).
+            std::vector<double> u(n, 0.0);
+            u.insert(u.end(), constants_series.begin(), constants_series.end());
+            const Eigen::MatrixXd M = in_context(where + " (monodromy at the series' constants)", [&] {
+                return compiled_state_monodromy(rhs, constants_series.size(), u, opt.shooting.integration);
+            });
+            rep.errors[row++].error.push_back(
+                std::abs((M - Eigen::MatrixXd::Identity(M.rows(), M.cols())).determinant()));
         }
         OrbitRow orow{eta, o.spectral_radius, o.residual, o.newton_iterations};
         rep.orbits.push_back(orow);
-        rep.judge_floquet("orbit at " + rep.small + "=" + short_number(eta), o.spectral_radius);
+        // A resonant orbit need not attract: an autonomous one has the
+        // multiplier 1, an eigenproblem's lie on the unit circle, and the
+        // middle branch of a forced response is unstable. Reported, not judged.
+        if (!resonant) rep.judge_floquet("orbit at " + rep.small + "=" + short_number(eta), o.spectral_radius);
+        else rep.max_floquet = std::max(rep.max_floquet, o.spectral_radius);
         if (i + 1 == opt.etas.size()) {
             smallest = std::move(rhs);
             smallest_orbit = o;
@@ -170,19 +269,20 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     // Integration error: the smallest-eta orbit re-solved at 100x looser
     // tolerance (its error is ~1/100 of the difference; the floor keeps 10x margin).
     if (opt.tolerance_check) {
-        const CompiledOrbit loose = in_context("model '" + m.name() + "' (tolerance check)", [&] {
-            return find_compiled_orbit(smallest, smallest_orbit.q, loosened(opt.shooting, 100.0));
+        const Orbit loose = in_context("model '" + m.name() + "' (tolerance check)", [&] {
+            return solve_orbit(smallest, system.constants().size(), conditions, smallest_orbit.u,
+                               loosened(opt.shooting, 100.0));
         });
         const std::size_t stride = smallest_orbit.samples.size() / loose.samples.size();
         for (std::size_t s = 0; s < loose.samples.size(); ++s)
-            for (std::size_t c = 0; c < n; ++c)
+            for (std::size_t c = 0; c < system.dimension(); ++c)
                 rep.tolerance_check = std::max(rep.tolerance_check,
                                                std::abs(smallest_orbit.samples[s * stride][c] - loose.samples[s][c]));
     }
     rep.floor = std::max(rep.tolerance_check / 10.0, 1e-12 * scale);
 
-    const double need = rep.predicted - opt.slack;
     for (ErrorSeries& e : rep.errors) {
+        const double need = (e.predicted > 0 ? e.predicted : rep.predicted) - opt.slack;
         for (std::size_t i = 0; i < e.error.size(); ++i) {
             e.below_floor.push_back(!(e.error[i] > rep.floor));
             double order = kNaN;
@@ -210,6 +310,7 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
     j["slack"] = r.slack;
     j["tolerance_vs_100x_difference"] = r.tolerance_check;
     j["roundoff_floor"] = r.floor;
+    if (!r.constants.empty()) j["constants"] = r.constants;
     auto& errs = j["errors"];
     errs = nlohmann::ordered_json::array();
     for (const auto& e : r.errors) {
@@ -219,6 +320,7 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
         x["order"] = nlohmann::ordered_json::array();
         for (double o : e.order) x["order"].push_back(json_number(o));
         x["below_floor"] = e.below_floor;
+        if (e.predicted > 0) x["predicted_order"] = e.predicted;
         errs.push_back(x);
     }
     if (!r.mean_measured.empty()) {
@@ -257,7 +359,9 @@ std::string format_tables(const ModelConvergenceReport& r) {
     }
     os << "\n";
     for (const auto& e : r.errors) {
-        std::snprintf(buf, sizeof buf, "%-14s", e.quantity.c_str());
+        const std::string name =
+            e.predicted > 0 && e.predicted != r.predicted ? e.quantity + " (p " + short_number(e.predicted) + ")" : e.quantity;
+        std::snprintf(buf, sizeof buf, "%-14s", name.c_str());
         os << buf;
         for (std::size_t i = 0; i < e.error.size(); ++i) {
             std::string cell = short_number(e.error[i], 4);
@@ -280,6 +384,9 @@ std::string format_tables(const ModelConvergenceReport& r) {
             os << buf;
         }
     }
+    if (!r.constants.empty())
+        os << "\nresonant: constants " << join(r.constants)
+           << " shot with the orbit (normalizations as conditions); multipliers reported, not judged\n";
     os << "\norbits: max |Floquet multiplier| ";
     for (const auto& o : r.orbits) os << short_number(o.floquet, 6) << " ";
     os << "; integration check at the smallest " << r.small

@@ -18,6 +18,18 @@
 // re-solving at 100x looser tolerance, or 1e-12 of the size of the
 // unknown) cannot show an order: such pairs are reported, not judged.
 // Every orbit's Floquet multipliers must lie inside the unit circle.
+//
+// A resonant model (unknown constants and normalizations, Model::constants)
+// is shot with its constants as extra unknowns and its normalizations as
+// extra conditions (numerics/resonant_orbit.h): the integrated constants
+// (a frequency, a characteristic value, a detuning) are compared with their
+// series, c_0 + ... + eta^(L-1) c_(L-1) with error O(eta^L) (L = K+1 when
+// c_j is fixed at order j). For a linear eigenproblem (rates linear in the
+// state, e.g. Mathieu), the monodromy matrix at the series' constants must
+// have the multiplier 1 of the series' periodic solution: |det(M - I)|
+// (= |2 - tr M| when det M = 1) is O(eta^(K+1)). Resonant orbits need not
+// attract (autonomous: a multiplier 1; the middle branch of a forced
+// response: unstable), so their multipliers are reported, not judged.
 #pragma once
 
 #include "engine/derivation.h"
@@ -44,9 +56,10 @@ struct ModelConvergenceOptions {
 // One measured error per eta and the order observed from the previous eta
 // (NaN for the first, and where either error is below the floor).
 struct ErrorSeries {
-    std::string quantity;  // "theta max", "theta k=1", "mean(w)"
+    std::string quantity;  // "theta max", "theta k=1", "mean(w)", "omega", "|det(M - I)|"
     std::vector<double> error, order;
     std::vector<bool> below_floor;
+    double predicted = 0;  // its predicted order; 0: the report's (K+1)
 };
 
 struct OrbitRow {
@@ -61,7 +74,10 @@ struct ModelConvergenceReport : Verdict {
     std::vector<double> etas;
     std::vector<std::string> state, solved_for;
     std::size_t program_size = 0;
-    std::vector<ErrorSeries> errors;  // every unknown (max, harmonics), then the mean velocity
+    std::vector<std::string> constants;  // a resonant model's unknown constants
+    // Every unknown (max, harmonics), the mean velocity, each constant, and
+    // for a linear eigenproblem |det(M - I)| at the series' constants.
+    std::vector<ErrorSeries> errors;
     std::vector<OrbitRow> orbits;
     std::vector<double> mean_measured, mean_series;  // the velocity mean, if declared
     double tolerance_check = 0;                      // max |orbit(tol) - orbit(100 tol)| at the smallest eta

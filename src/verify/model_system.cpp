@@ -354,10 +354,12 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
     {
         exmap rest;
         for (const FunctionDecl& f : m.functions()) {
+            // (A resonant unknown's zero-order value depends on tau: x_0 = 2 cos tau.)
             const ex value = f.unknown ? f.zero_order : f.fixed_part.subs(m.small() == 0);
             for (int k = 0; k <= m.max_derivative(f.name); ++k)
-                rest[m.derivative_symbol(f.name, k)] = k == 0 ? value : (f.unknown ? ex(0) : value.diff(m.tau(), k));
+                rest[m.derivative_symbol(f.name, k)] = k == 0 ? value : value.diff(m.tau(), k);
         }
+        for (const ConstantDecl& c : m.constants()) rest[c.symbol] = c.zero_order;
         rest[m.small()] = 0;
         if (normal(det.subs(rest, subs_options::no_pattern)).is_zero())
             throw ModelError(where + ": the equations cannot be solved for " + top_list +
@@ -370,10 +372,29 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
         solution[j] = determinant(Aj) / det;
     }
 
-    // Program inputs: state, tau, small, parameters, given functions.
+    // A linear eigenproblem: every rate linear and homogeneous in the state
+    // (decided on the rational functions by normal(), which is exact there).
+    {
+        exmap zero_state;
+        for (const StateEntry& s : state_) zero_state[m.derivative_symbol(s.function, s.derivative)] = 0;
+        linear_ = !m.constants().empty() && algebraic_.empty();
+        for (std::size_t u = 0; u < n && linear_; ++u) {
+            linear_ = normal(solution[u].subs(zero_state, subs_options::no_pattern)).is_zero();
+            for (const StateEntry& s : state_) {
+                const ex slope = normal(solution[u].diff(ex_to<symbol>(m.derivative_symbol(s.function, s.derivative))));
+                for (const StateEntry& r : state_) linear_ = linear_ && !slope.has(m.derivative_symbol(r.function, r.derivative));
+            }
+        }
+    }
+
+    // Program inputs: state, constants, tau, small, parameters, given functions.
     std::map<ex, std::uint32_t, ex_is_less> inputs;
     std::uint32_t next = 0;
     for (const StateEntry& s : state_) inputs[m.derivative_symbol(s.function, s.derivative)] = next++;
+    for (const ConstantDecl& c : m.constants()) {
+        constants_.push_back(c.name);
+        inputs[c.symbol] = next++;
+    }
     inputs[m.tau()] = next++;
     inputs[m.small()] = next++;
     for (const Parameter& p : m.parameters()) parameter_symbols_.push_back(p.symbol);
@@ -401,6 +422,8 @@ ModelSystem::ModelSystem(std::shared_ptr<const Model> model) : model_(std::move(
             s.derivative + 1 < tops_[u].second ? ex(m.derivative_symbol(s.function, s.derivative + 1)) : solution[u];
         results.push_back(compiler.compile(rhs));
     }
+    // The constants' rates: c' = 0.
+    for (std::size_t c = 0; c < constants_.size(); ++c) results.push_back(compiler.compile(ex(0)));
     for (const std::string& a : algebraic_) {
         std::size_t u = 0;
         while (tops_[u].first != a) ++u;
@@ -419,7 +442,7 @@ std::size_t ModelSystem::locate(const std::string& name) const {
     for (std::size_t i = 0; i < state_.size(); ++i)
         if (state_[i].function == name && state_[i].derivative == 0) return i;
     for (std::size_t i = 0; i < algebraic_.size(); ++i)
-        if (algebraic_[i] == name) return state_.size() + i;
+        if (algebraic_[i] == name) return dimension() + i;
     throw InternalError("verify: " + name + " is not an unknown of the model");
 }
 
@@ -445,10 +468,10 @@ TrigSeries ModelSystem::truncated(const Derivation& d, const std::string& name, 
 CompiledRhs ModelSystem::instantiate(const Derivation& d, double eta, int order) const {
     CompiledRhs rhs;
     rhs.program = program_;
-    rhs.state_dim = state_.size();
+    rhs.state_dim = dimension();
     rhs.small = eta;
     for (const ex& p : parameter_symbols_) rhs.parameters.push_back(d.value(p));
-    std::size_t input = state_.size() + 2 + parameter_symbols_.size();
+    std::size_t input = dimension() + 2 + parameter_symbols_.size();
     for (const auto& [f, k] : given_) {
         GivenInput g;
         g.input = input++;
