@@ -429,7 +429,8 @@ std::vector<std::pair<std::string, ex>> cpp_entries(const Derivation& d) {
     for (const CoefficientEntry& c : coefficient_entries(d))
         out.push_back({c.kind == Kind::Series ? cpp_name(c.series) + "_" + std::to_string(c.j) + "_" +
                                                     cs_name(c.cosine) + "_" + std::to_string(c.k)
-                                              : c.name,
+                       : c.kind == Kind::Constant ? "constant_" + cpp_name(c.series) + "_" + std::to_string(c.j)
+                                                  : c.name,
                        c.value});
     return out;
 }
@@ -493,8 +494,17 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
         h << "double " << name << "_dot(const Parameters& p, double eta, double tau);\n";
     }
     h << "// Mean velocity sum_{j<=" << K
-      << "} eta^j <w_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n\n"
-      << "struct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* "
+      << "} eta^j <w_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n\n";
+    // A resonant model's unknown constants c = sum_j eta^j c_j (only there:
+    // a model without constants gets exactly the code it got before).
+    for (const auto& c : d.model->constants()) {
+        const std::string name = cpp_name(c.name);
+        h << "// Constant " << cpp_comment_text(c.name) << ": coefficient c_j (0 if j > order) and sum_{j<=" << K
+          << "} eta^j c_j.\n"
+          << "double constant_" << name << "(int j, const Parameters& p);\n"
+          << "double constant_" << name << "_sum(const Parameters& p, double eta);\n\n";
+    }
+    h << "struct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* "
          "exact;\n};\n"
       << "extern const Entry entries[];\nextern const std::size_t entry_count;\n\n}  // namespace "
          "bristlebot::generated::"
@@ -655,6 +665,21 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
           << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
           << ";\n";
     s << (d.mean_velocity.empty() ? "    (void)p; (void)eta;\n" : "    (void)p;\n") << "    return total;\n}\n\n";
+    for (const auto& c : d.model->constants()) {
+        const std::string name = "constant_" + cpp_name(c.name);
+        const auto& values = d.constants.at(c.name);
+        s << "double " << name << "(int j, const Parameters& p) {\n";
+        for (std::size_t j = 0; j < values.size(); ++j)
+            s << "    if (j == " << j << ") return " << name << "_" << j << "(p);\n";
+        s << "    (void)p;\n    return 0.0;\n}\n\n";
+        s << "double " << name << "_sum(const Parameters& p, double eta) {\n    double total = 0.0;\n";
+        for (int j = static_cast<int>(values.size()) - 1; j >= 0; --j)
+            s << "    total = total * eta + "
+              << (values[static_cast<std::size_t>(j)].is_zero() ? std::string("0.0")
+                                                                : name + "_" + std::to_string(j) + "(p)")
+              << ";\n";
+        s << "    (void)p;\n    return total;\n}\n\n";
+    }
     s << "const Entry entries[] = {\n";
     for (const auto& [name, e] : entries) {
         s << "    {" << cpp_string_literal(name) << ", &" << name << ", " << cpp_string_literal(canonical_string(e))

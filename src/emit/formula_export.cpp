@@ -33,6 +33,12 @@ std::vector<CoefficientEntry> coefficient_entries(const Derivation& d) {
     list(Kind::OmegaInv, "omega_inv_", d.omega_inv);
     out.push_back({Kind::Rho, "", 0, 0, true, "rho", d.rho});
     out.push_back({Kind::Phi, "", 0, 0, true, "phi", d.phi});
+    for (const auto& c : d.model->constants()) {
+        const auto& values = d.constants.at(c.name);
+        for (std::size_t j = 0; j < values.size(); ++j)
+            out.push_back({Kind::Constant, c.name, int(j), 0, true, "constant_" + c.name + "_" + std::to_string(j),
+                           values[j]});
+    }
     return out;
 }
 

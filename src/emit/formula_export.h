@@ -18,9 +18,11 @@ namespace bristlebot {
 
 // One scalar coefficient of a Derivation. For kind Series: series `series`,
 // order j, harmonic k, cosine or sine part; for the lists (MeanVelocity,
-// ForcingAmplitude, EtaOfR0, OmegaInv) index j; Rho and Phi are scalars.
+// ForcingAmplitude, EtaOfR0, OmegaInv) index j; Rho and Phi are scalars;
+// for kind Constant (a resonant model's unknown constants) constant `series`,
+// order j, named constant_NAME_j.
 struct CoefficientEntry {
-    enum class Kind { Series, MeanVelocity, ForcingAmplitude, EtaOfR0, OmegaInv, Rho, Phi };
+    enum class Kind { Series, MeanVelocity, ForcingAmplitude, EtaOfR0, OmegaInv, Rho, Phi, Constant };
     Kind kind = Kind::Series;
     std::string series;
     int j = 0, k = 0;
@@ -31,7 +33,8 @@ struct CoefficientEntry {
 
 // Every coefficient: the harmonics of each series (series_names order, then
 // j, k, cos before sin; sin only for k > 0), then mean_velocity_j,
-// forcing_amplitude_j, eta_of_r0_j, omega_inv_p, rho, phi.
+// forcing_amplitude_j, eta_of_r0_j, omega_inv_p, rho, phi, and last, for a
+// resonant model only, constant_NAME_j of each constant (model order, then j).
 std::vector<CoefficientEntry> coefficient_entries(const Derivation& d);
 
 // A symbol the derivation left free: a parameter without a value at the

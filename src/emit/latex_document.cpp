@@ -623,6 +623,26 @@ std::string latex_document(const Derivation& d, const LatexAnnotations& annotati
             for (std::size_t i = 0; i < lines.size(); ++i) out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
             out << "\\end{align*}\n";
         }
+        // A resonant model's unknown constants, c = sum_j eta^j c_j, fixed by
+        // the solvability conditions (only there: other documents unchanged).
+        if (!m.constants().empty()) {
+            out << "\\section{Constants}\n";
+            out << "The unknown constants, fixed by the solvability conditions of the resonant harmonics, are $c = "
+                   "\\sum_j "
+                << eta << "^{j} c_{j}$:\n";
+            for (const auto& c : m.constants()) {
+                const std::string name = tex_name(c.name);
+                std::vector<std::string> lines;
+                const auto& values = d.constants.at(c.name);
+                for (std::size_t j = 0; j < values.size(); ++j)
+                    if (!values[j].is_zero()) lines.push_back(P.equation(name + "_{" + std::to_string(j) + "}", values[j]));
+                out << "\\begin{align*}\n";
+                if (lines.empty()) out << name << " &= 0\n";
+                for (std::size_t i = 0; i < lines.size(); ++i)
+                    out << lines[i] << (i + 1 < lines.size() ? "\\\\\n" : "\n");
+                out << "\\end{align*}\n";
+            }
+        }
         if (annotations.errata_section && annotations.errata.empty()) {
             out << "\\section{Errata}\n";
             out << "No discrepancies with the printed formulas were recorded.\n";

@@ -66,6 +66,14 @@ std::string mathematica_export(const Derivation& d) {
     list("ForcingAmplitude", "forcing_amplitude_", d.forcing_amplitude.size());
     list("EtaOfR0", "eta_of_r0_", d.eta_of_r0.size());
     list("OmegaInv", "omega_inv_", d.omega_inv.size());
+    // A resonant model's unknown constants: HEADConstant["omega"] = {c_0, c_1, ...}.
+    for (const auto& c : m.constants()) {
+        out << head << "Constant[" << wolfram_string(c.name) << "] = {";
+        for (std::size_t j = 0; j < d.constants.at(c.name).size(); ++j)
+            out << (j ? ", " : "") << head << "[" << wolfram_string("constant_" + c.name + "_" + std::to_string(j))
+                << "]";
+        out << "};\n";
+    }
     return out.str();
 }
 

@@ -32,7 +32,9 @@ std::string header(const Derivation& d, const std::string& what) {
 
 std::vector<std::string> matlab_file_names(const Model& model, int order) {
     const std::string stem = cpp_default_basename(model, order);
-    return {stem + "_coefficients.m", stem + "_series.m", stem + "_mean_velocity.m"};
+    std::vector<std::string> names = {stem + "_coefficients.m", stem + "_series.m", stem + "_mean_velocity.m"};
+    if (!model.constants().empty()) names.push_back(stem + "_constant.m");  // a resonant model's constants
+    return names;
 }
 
 std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation& d) {
@@ -85,6 +87,23 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
         v << "v = v + eta.^" << j << " .* c.mean_velocity_" << j << ";\n";
     v << "end\n";
     files.push_back({names[2], v.str()});
+
+    if (!d.model->constants().empty()) {
+        std::ostringstream k;
+        k << "function v = " << stem << "_constant(c, name, eta)\n"
+          << header(d, "v = " + stem + "_constant(c, name, eta): sum_{j<=" + std::to_string(d.order) +
+                           "} eta^j c_j of the unknown constant name, c from " + stem + "_coefficients.")
+          << "switch name\n";
+        for (const auto& cd : d.model->constants()) {
+            k << "  case " << matlab_string(cd.name) << "\n    v = 0 .* eta;\n";
+            for (const auto& e : entries) {
+                if (e.kind != Kind::Constant || e.series != cd.name) continue;
+                k << "    v = v + eta.^" << e.j << " .* c." << matlab_field_name(e.name) << ";\n";
+            }
+        }
+        k << "  otherwise\n    error('" << stem << "_constant: no constant %s', name);\nend\nend\n";
+        files.push_back({names[3], k.str()});
+    }
     return files;
 }
 

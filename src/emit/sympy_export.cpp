@@ -92,7 +92,21 @@ std::string sympy_export(const Derivation& d) {
     list("forcing_amplitude", d.forcing_amplitude);
     list("eta_of_r0", d.eta_of_r0);
     list("omega_inv", d.omega_inv);
-    out << "rho = coefficients['rho']\nphi = coefficients['phi']\n\n"
+    out << "rho = coefficients['rho']\nphi = coefficients['phi']\n";
+    // A resonant model's unknown constants: constants[NAME][j] = c_j.
+    if (!m.constants().empty()) {
+        out << "# constants[c][j]: coefficient of small^j of the unknown constant c.\nconstants = {";
+        for (std::size_t i = 0; i < m.constants().size(); ++i) {
+            const std::string& name = m.constants()[i].name;
+            out << (i ? ", " : "") << python_string_literal(name) << ": [";
+            for (std::size_t j = 0; j < d.constants.at(name).size(); ++j)
+                out << (j ? ", " : "") << "coefficients["
+                    << python_string_literal("constant_" + name + "_" + std::to_string(j)) << "]";
+            out << "]";
+        }
+        out << "}\n";
+    }
+    out << "\n"
         << "def truncated(f):\n"
         << "    \"\"\"sum_{j<=order} small^j f_j(tau) of series f, as a sympy expression.\"\"\"\n"
         << "    return sum((small**j * (c * cos(k * " << tau << ") + s * sin(k * " << tau

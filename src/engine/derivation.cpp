@@ -155,10 +155,13 @@ void solve_reporting(Engine& engine, int K, const char* stage, const DerivationO
     }
 }
 
+using SolvabilityRows = std::map<std::size_t, std::vector<std::size_t>>;
+
 template <class Ring>
-void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
+void run(const Ring& ring, Derivation& d, const DerivationOptions& options, const SolvabilityRows* rows = nullptr) {
     ExpressionGraph graph(*d.model);
     PerturbationEngine<Ring> engine(graph, ring);
+    if (rows) engine.use_exact_solvability(*rows);
     solve_reporting(engine, d.order, "series", options);
     collect_series(engine, d);
     collect_forcing(engine, d);
@@ -167,8 +170,8 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
     for (std::size_t c = 0; c < m.constants().size(); ++c) {
         auto& list = d.constants[m.constants()[c].name];
         for (int j = 0; j <= d.order; ++j)
-            list.push_back(Ring::to_ex(Ring::real_part_times2(engine.constant(c, static_cast<std::size_t>(j))) *
-                                       ring.rational(1, 2)));
+            list.push_back(reported<Ring>(Ring::to_ex(
+                Ring::real_part_times2(engine.constant(c, static_cast<std::size_t>(j))) * ring.rational(1, 2))));
     }
     if (m.velocity()) {
         const int v = m.function_index(*m.velocity());
@@ -303,13 +306,19 @@ std::vector<std::vector<ex>> velocity_taylor_at_point(const Derivation& d, const
 // exactly first and its residual decided as a proof (series/zero_test.h).
 // A constant the exact rings cannot hold (sqrt(2)) leaves the floating
 // check alone, with its bound.
-void check_zero_order_exactly(const Model& m, const ParameterPoint& point) {
+// A resonant model is solved exactly through order 3 (solve_to(2)): its
+// solvability conditions' rank and rows are decided there as proofs, and
+// the floating run takes those rows (returned; empty for a point the exact
+// rings cannot hold, where the floating run of a resonant model refuses).
+std::optional<SolvabilityRows> check_zero_order_exactly(const Model& m, const ParameterPoint& point) {
     try {
         ExpressionGraph graph(m);
         PerturbationEngine<SymbolicRing> engine(graph, SymbolicRing(point.numeric_substitutions()));
-        engine.solve_to(0);
+        engine.solve_to(m.resonant() ? 2 : 0);
+        return engine.solvability_rows();
     } catch (const IrrationalConstant&) {
     }
+    return std::nullopt;
 }
 
 bool rational_point(const Model& m, const ParameterPoint& pt) {
@@ -359,16 +368,18 @@ Derivation derive_in_rings(std::shared_ptr<const Model> model, const ParameterPo
             d.ring = "symbolic";
             run(SymbolicRing(values), d, options);
             break;
-        case RingKind::Double:
-            check_zero_order_exactly(*model, point);
+        case RingKind::Double: {
+            const auto rows = check_zero_order_exactly(*model, point);
             d.ring = "complex<double>";
-            run(ComplexDoubleRing(point.numeric_substitutions()), d, options);
+            run(ComplexDoubleRing(point.numeric_substitutions()), d, options, rows ? &*rows : nullptr);
             break;
-        case RingKind::Float:
-            check_zero_order_exactly(*model, point);
+        }
+        case RingKind::Float: {
+            const auto rows = check_zero_order_exactly(*model, point);
             d.ring = "cln-float(" + std::to_string(options.digits) + ")";
-            run(FloatRing(point.numeric_substitutions(), options.digits), d, options);
+            run(FloatRing(point.numeric_substitutions(), options.digits), d, options, rows ? &*rows : nullptr);
             break;
+        }
     }
     if (options.reversal && model->reversal() && model->velocity() &&
         (kind == RingKind::Double || kind == RingKind::Float))

@@ -164,6 +164,12 @@ public:
     const HarmonicOperator& harmonic_operator() const { return operator_; }
     // Coefficient of small^j of model function f (unknown or ansatz).
     const Poly& function(std::size_t f, std::size_t j) const { return functions_[f][j]; }
+    // Resonant models: the rows of the solvability conditions solved at
+    // orders 1..3 (an exact ring's choice, each with a minor proved nonzero),
+    // and, for a floating ring, the rows to use (from an exact run at the
+    // same point); without them a floating ring refuses a resonant model.
+    const std::map<std::size_t, std::vector<std::size_t>>& solvability_rows() const { return chosen_rows_; }
+    void use_exact_solvability(const std::map<std::size_t, std::vector<std::size_t>>& rows) { exact_rows_ = rows; }
     // Coefficient of small^j of unknown constant c (Model::constants), j <= order().
     const Elem& constant(std::size_t c, std::size_t j) const {
         static const Elem zero = Ring::zero();
@@ -449,6 +455,16 @@ private:
 
     bool resonant_harmonic(std::size_t k) const { return resonant_.count(k) > 0; }
 
+    // Exact rings: whether a minor of the solvability conditions vanishes, as
+    // a proof (the symbolic ring holds sin(1) as a variable: a nonzero
+    // polynomial in it may still be 0).
+    bool solvability_zero(const Elem& x, std::size_t j) const {
+        if (Ring::is_zero(x)) return true;
+        const GiNaC::ex e = Ring::to_ex(x);
+        return !is_rational_expression(e) &&
+               proved_zero(e, {}, "a minor of the solvability conditions at order " + std::to_string(j));
+    }
+
     std::string describe(std::size_t series, std::size_t k, bool sine) const {
         const Model& m = graph_.model();
         if (series >= m.functions().size()) return "constant " + m.constants()[series - m.functions().size()].name;
@@ -475,9 +491,9 @@ private:
             const GiNaC::matrix L = operator_.matrix(kk);
             for (unsigned r = 0; r < L.rows(); ++r)
                 for (unsigned c = 0; c < L.cols(); ++c) {
-                    const Elem e = ring_.constant(L(r, c));
-                    bool zero = Ring::is_zero(e);
-                    if constexpr (floating) zero = zero || magnitude(e) <= 64.0 * unit_roundoff(ring_);
+                    // A proof at the exact point in every ring (series/zero_test.h).
+                    const GiNaC::ex entry = L(r, c).subs(ring_.values());
+                    const bool zero = proved_zero(entry, {}, "an entry of L(" + std::to_string(k) + ") at this parameter point");
                     if (!zero)
                         throw EngineError(m.source() + ": normalize: harmonic " + std::to_string(k) +
                                           " is not resonant: the zero-order operator L(" + std::to_string(k) +
@@ -592,8 +608,28 @@ private:
         const Model& m = graph_.model();
         const std::vector<Unknown>& unknowns = j == 1 ? first_unknowns_ : later_unknowns_;
         if (j <= 3) {
-            auto inverse = invert_solvability(ring_, measure(j, unknowns), conditions_.size(), unit_roundoff(ring_),
-                                              [](const Elem& x) { return magnitude(x); });
+            std::optional<SolvabilityInverse<Ring>> inverse;
+            if constexpr (floating) {
+                // The rows (and that their minor is nonzero) are decided by an
+                // exact run at the same point (use_exact_solvability).
+                const auto rows = exact_rows_.find(j);
+                if (rows == exact_rows_.end())
+                    throw EngineError(m.source() +
+                                      ": the solvability conditions of a resonant model are decided exactly at the "
+                                      "parameter point, and this point has a value the exact rings cannot hold; give "
+                                      "rational values (--at) to derive it in floating point");
+                inverse = invert_solvability_rows(ring_, measure(j, unknowns), rows->second, unit_roundoff(ring_),
+                                                  [](const Elem& x) { return magnitude(x); });
+                if (!inverse)
+                    throw NumericFailure(m.source() + ": the floating ring is too short for the solvability "
+                                         "conditions at order " + std::to_string(j) +
+                                         ": their matrix is not singular (proved exactly) but its minor is below its "
+                                         "rounding error at " + precision_name() + "; use more --digits");
+            } else {
+                inverse = invert_solvability(ring_, measure(j, unknowns), conditions_.size(),
+                                             [&](const Elem& x) { return solvability_zero(x, j); });
+                if (inverse) chosen_rows_[j] = inverse->rows;
+            }
             if (!inverse)
                 throw EngineError(m.source() + ": the solvability conditions at order " + std::to_string(j) +
                                   " do not determine " + list(unknowns) +
@@ -807,6 +843,7 @@ private:
     std::vector<Condition> conditions_;
     std::vector<Unknown> first_unknowns_, later_unknowns_;
     SolvabilityInverse<Ring> inverse_;
+    std::map<std::size_t, std::vector<std::size_t>> chosen_rows_, exact_rows_;
     std::set<int> checked_;
     long order_ = -1;
     std::optional<long> means_rate_;  // want_means_only: R and K

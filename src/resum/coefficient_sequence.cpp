@@ -45,6 +45,18 @@ CoefficientSequence mean_sequence(const Derivation& d) {
     return s;
 }
 
+CoefficientSequence constant_sequence(const Derivation& d, const std::string& name) {
+    std::vector<long double> a;
+    for (const auto& e : d.constants.at(name)) a.push_back(to_long_double(e));
+    long double odd = 0, even = 0;
+    for (std::size_t j = 0; j < a.size(); ++j) (j % 2 ? odd : even) = std::max(j % 2 ? odd : even, std::fabs(a[j]));
+    CoefficientSequence s;
+    s.name = name;
+    s.stride = odd <= 1e-30L * even ? 2 : 1;
+    for (std::size_t j = 0; j < a.size(); j += static_cast<std::size_t>(s.stride)) s.b.push_back(a[j]);
+    return s;
+}
+
 CoefficientSequence point_sequence(const Derivation& d, const std::string& series, long double tau) {
     CoefficientSequence s;
     std::ostringstream name;

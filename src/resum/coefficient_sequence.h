@@ -28,6 +28,9 @@ long double to_long_double(const GiNaC::ex& e);
 // mean(velocity_j), j = 0..K; stride 2 if every odd coefficient is
 // negligible against the even ones (relative 1e-30), else 1.
 CoefficientSequence mean_sequence(const Derivation& d);
+// The coefficients c_j of a resonant model's unknown constant `name` (a
+// frequency, a characteristic value), in eta^2 when the odd ones vanish.
+CoefficientSequence constant_sequence(const Derivation& d, const std::string& name);
 // x_j(tau) = sum_k (cos_k cos k tau + sin_k sin k tau) at a fixed tau.
 CoefficientSequence point_sequence(const Derivation& d, const std::string& series, long double tau);
 // max over harmonics k of |x_j^k| = sqrt(cos_k^2 + sin_k^2): a majorant

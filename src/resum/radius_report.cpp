@@ -97,6 +97,12 @@ RadiusReport analyse_radius(const Derivation& d) {
         throw UsageError("--order must be at least " + std::to_string(kMinCoefficients - 1) +
                          " for the radius estimators");
     }
+    // A resonant model's unknown constants (omega(eps) of van der Pol, a(q) of
+    // Mathieu): their own coefficient sequences.
+    for (const auto& c : m.constants()) {
+        const CoefficientSequence s = constant_sequence(d, c.name);
+        r.series.push_back(analyse(c.name, s, {s}));
+    }
     for (const auto& f : m.functions()) {
         if (!f.unknown) continue;
         std::vector<CoefficientSequence> samples;
