@@ -1,7 +1,7 @@
 # The response curve of the forced, weakly damped Duffing oscillator at
 # primary resonance (docs/numerics.md, "Verification of resonant models"):
-# x'' + 2 eps zeta x' + x + eps x^3 = eps F cos(Omega t + phi) at eps = 0.1,
-# zeta = 0.1, F = 0.3; first-harmonic amplitude A against the forcing
+# x'' + 2 eps mu x' + x + eps x^3 = eps F cos(Omega t + phi) at eps = 0.1,
+# mu = 0.1, F = 0.3; first-harmonic amplitude A against the forcing
 # frequency Omega, both branches through the folds. Data:
 # `cmake --build B --target duffing_response_figure` then
 # B/tests/verify/duffing_response_figure docs/figures/duffing_response.dat;
@@ -11,6 +11,7 @@ set output "duffing_response.svg"
 set xlabel "forcing frequency Omega = 1 + eps sigma"
 set ylabel "response amplitude A (first harmonic)"
 set key left top box opaque
+set yrange [0:1.75]
 set grid
 plot "duffing_response.dat" using 3:1 with lines lw 1.5 dt 2 lc rgb "#7f7f7f" title "series K = 0 (classical first-order response)", \
      "" using 4:1 with lines lw 2 lc rgb "#1f77b4" title "series K = 4 (engine, exact coefficients)", \

@@ -33,7 +33,7 @@ std::string derivation_document(const DeriveRequest& request) {
     }
     app::check_cost("derive(order=" + std::to_string(opts.order) + (request.numeric ? ", numeric=True" : "") + ")" +
                         (point.all_numeric() ? "" : " with symbolic parameters"),
-                    app::estimated_derive_seconds(opts, point.all_numeric()), request.yes, app::kPython);
+                    app::estimated_derive_seconds(*model, opts, point.all_numeric()), request.yes, app::kPython);
     return to_json(derive(model, point, opts)).dump(1) + "\n";
 }
 

@@ -34,6 +34,11 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
     return t;
 }
 
+double estimated_derive_seconds(const Model& model, DerivationOptions options, bool numeric_point) {
+    options.reversal = options.reversal && model.reversal() && model.velocity();
+    return estimated_derive_seconds(options, numeric_point);
+}
+
 double estimated_check_seconds(int order, bool numeric_point) {
     const double K = order;
     // The series substituted into the full equations and expanded, order by

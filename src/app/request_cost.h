@@ -17,6 +17,9 @@ namespace bristlebot::app {
 // Seconds of one derive() with these options, at a point where every
 // parameter has a value (numeric_point) or not.
 double estimated_derive_seconds(const DerivationOptions& options, bool numeric_point);
+// The same for `model`: the reversal series is counted only for a model that
+// has one (a reversal statement and a velocity), as derive() computes it.
+double estimated_derive_seconds(const Model& model, DerivationOptions options, bool numeric_point);
 // Seconds of the residual self-check (`derive --check`) of such a derivation.
 double estimated_check_seconds(int order, bool numeric_point);
 // Seconds of `verify` at order K (every parameter numeric): the series, the

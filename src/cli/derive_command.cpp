@@ -76,7 +76,7 @@ Runner add_derive_command(CLI::App& app) {
         }
         check_cost("derive --order " + std::to_string(opts.order) + (o->numeric ? " --numeric" : "") +
                        (o->check ? " --check" : "") + (point.all_numeric() ? "" : " with symbolic parameters"),
-                   estimated_derive_seconds(opts, point.all_numeric()) +
+                   estimated_derive_seconds(*model, opts, point.all_numeric()) +
                        (o->check ? app::estimated_check_seconds(opts.order, point.all_numeric()) : 0.0),
                    o->yes);
         check_output_paths({{"--json", o->json}}, o->force);

@@ -99,7 +99,7 @@ Runner add_export_command(CLI::App& app) {
         opts.order = order;
         const ParameterPoint point = app::derivation_point(*model, o->at, o->symbolic, app::kCommandLine);
         check_cost("export --order " + std::to_string(order) + (point.all_numeric() ? "" : " with symbolic parameters"),
-                   estimated_derive_seconds(opts, point.all_numeric()), o->yes);
+                   estimated_derive_seconds(*model, opts, point.all_numeric()), o->yes);
         OrderProgress progress;
         progress.attach(opts);
         const Derivation d = derive(model, point, opts);

@@ -414,7 +414,10 @@ Derivation derive(std::shared_ptr<const Model> model, const ParameterPoint& poin
     } catch (const IrrationalConstant& e) {
         throw IrrationalConstant(
             "model '" + model->name() + "': " + e.what() +
-            "; the exact coefficient rings need rational constants (derive --numeric works in floating point)");
+            (model->resonant()
+                 ? "; the exact coefficient rings need rational constants, and a resonant model's solvability "
+                   "conditions are decided in them (also for derive --numeric)"
+                 : "; the exact coefficient rings need rational constants (derive --numeric works in floating point)"));
     }
 }
 

@@ -615,16 +615,16 @@ private:
                 const auto rows = exact_rows_.find(j);
                 if (rows == exact_rows_.end())
                     throw EngineError(m.source() +
-                                      ": the solvability conditions of a resonant model are decided exactly at the "
-                                      "parameter point, and this point has a value the exact rings cannot hold; give "
-                                      "rational values (--at) to derive it in floating point");
+                                      ": a resonant model's solvability conditions are decided exactly at the point, "
+                                      "and this point has an irrational constant (such as sqrt(2)): choose values "
+                                      "that make every constant rational");
                 inverse = invert_solvability_rows(ring_, measure(j, unknowns), rows->second, unit_roundoff(ring_),
                                                   [](const Elem& x) { return magnitude(x); });
                 if (!inverse)
                     throw NumericFailure(m.source() + ": the floating ring is too short for the solvability "
                                          "conditions at order " + std::to_string(j) +
-                                         ": their matrix is not singular (proved exactly) but its minor is below its "
-                                         "rounding error at " + precision_name() + "; use more --digits");
+                                         ": their minor is not 0 (proved exactly) but below its rounding error at " +
+                                         precision_name() + "; use more --digits");
             } else {
                 inverse = invert_solvability(ring_, measure(j, unknowns), conditions_.size(),
                                              [&](const Elem& x) { return solvability_zero(x, j); });

@@ -109,3 +109,18 @@ def test_numeric_ring_matches_the_exact_values():
         assert a == pytest.approx(float(b), rel=1e-13, abs=1e-15)
     text, _ = cli_json("derive", "--order", "6", "--at", POINTS[0][1], "--numeric", "--digits", "30")
     assert bristlebot.derive(order=6, at=at, numeric=True, digits=30).to_json() == text
+
+
+def test_resonant_constants():
+    # Issue 22: .constants of a resonant model, exact, against published values
+    # (van der Pol omega_2 = -1/16 by hand, omega_4 = 17/3072, omega_6 = 35/884736:
+    # Andersen & Geer, SIAM J. Appl. Math. 42 (1982); Mathieu a_1 = 1 + q - q^2/8 - q^3/64:
+    # DLMF 28.6.1), and the same document as the command line's JSON.
+    d = bristlebot.derive(model="van_der_pol", order=6)
+    assert d.constants["omega"] == [1, 0, Fraction(-1, 16), 0, Fraction(17, 3072), 0, Fraction(35, 884736)]
+    assert list(d.constants_values["omega"]) == pytest.approx([float(x) for x in d.constants["omega"]], rel=1e-15)
+    text, doc = cli_json("derive", "--model", "van_der_pol", "--order", "6")
+    assert d.to_json() == text
+    m = bristlebot.derive(model="mathieu", order=3)
+    assert m.constants == {"a": [1, 1, Fraction(-1, 8), Fraction(-1, 64)]}
+    assert bristlebot.derive(model="duffing", order=2).constants == {}

@@ -13,7 +13,8 @@ Each export is evaluated by its own system where this machine has it: the
 C++ export compiled and run (g++), the sympy module imported, the MATLAB
 files run in Octave (skipped, and said so, without octave); the Wolfram file
 (no Wolfram kernel here) and the LaTeX document are read: their constant
-definitions parsed as exact rationals. Exit 0 = every check passed.
+definitions parsed as exact rationals; the LaTeX document is compiled with
+pdflatex where installed. Exit 0 = every check passed.
 """
 import os
 import re
@@ -131,6 +132,12 @@ for model, K, expected, name in (("van_der_pol", 6, VDP, "omega"), ("mathieu", 5
         frac = ("%s" % abs(q.numerator)) if q.denominator == 1 else "\\frac{%d}{%d}" % (abs(q.numerator), q.denominator)
         line = "%s_{%d} &= %s%s" % (sym, j, "-" if q < 0 else "", frac)
         check(line in tex, "%s LaTeX line %s" % (model, line))
+    if shutil.which("pdflatex"):
+        r = subprocess.run(["pdflatex", "-halt-on-error", "-interaction=nonstopmode", tag + ".tex"], cwd=d,
+                           capture_output=True, text=True, timeout=300)
+        check(r.returncode == 0, "%s LaTeX document compiles with pdflatex" % model)
+    else:
+        print("skip pdflatex: not installed")
 
 if failures:
     print("%d failed" % len(failures))
