@@ -3,13 +3,36 @@
 #include "model/canonical_print.h"
 
 #include <sstream>
+#include <vector>
 
 namespace bristlebot {
 
 using namespace GiNaC;
 using json = nlohmann::ordered_json;
 
-std::string exact_string(const ex& e) { return canonical_string(e); }
+// The JSON and then the summary print the same derived quantities (the
+// summary only to count their characters): a long text is kept for its
+// expression object (held here, so its address is not reused), the last
+// few dozen of them. GiNaC expressions are immutable, so the text stays
+// right.
+std::string exact_string(const ex& e) {
+    struct Entry {
+        ex expression;
+        std::string text;
+    };
+    thread_local std::vector<Entry> recent;
+    constexpr std::size_t kept = 64, long_text = 200;
+    if (is_a<numeric>(e) || is_a<symbol>(e)) return canonical_string(e);
+    const basic* object = &ex_to<basic>(e);
+    for (const Entry& r : recent)
+        if (&ex_to<basic>(r.expression) == object) return r.text;
+    std::string text = canonical_string(e);
+    if (text.size() > long_text) {
+        if (recent.size() == kept) recent.erase(recent.begin());
+        recent.push_back({e, text});
+    }
+    return text;
+}
 
 namespace {
 // factor() returns its irreducible factors in whatever collected form its
@@ -49,6 +72,24 @@ json series_json(const Derivation& d, const std::vector<HarmonicList>& orders) {
                 jh["cos_value"] = d.value(h.cos);
                 jh["sin_value"] = d.value(h.sin);
             }
+            entry.push_back(jh);
+        }
+        list.push_back(entry);
+    }
+    return list;
+}
+
+// The same, from the texts the symbolic ring wrote itself (no values: a
+// symbolic series has none).
+json series_text_json(const std::vector<std::vector<HarmonicText>>& orders) {
+    json list = json::array();
+    for (const auto& hl : orders) {
+        json entry = json::array();
+        for (const HarmonicText& h : hl) {
+            json jh;
+            jh["k"] = h.k;
+            jh["cos"] = h.cos;
+            jh["sin"] = h.sin;
             entry.push_back(jh);
         }
         list.push_back(entry);
@@ -104,7 +145,9 @@ json to_json(const Derivation& d) {
     j["parameters"] = params;
     j["ring"] = d.ring;
     json series = json::object();
-    for (const auto& name : d.series_names) series[name] = series_json(d, d.series.at(name));
+    const SeriesTable::TextMap* texts = d.point.all_numeric() ? nullptr : d.series.texts();
+    for (const auto& name : d.series_names)
+        series[name] = texts ? series_text_json(texts->at(name)) : series_json(d, d.series.at(name));
     j["series"] = series;
     j["mean_velocity"] = exact_list(d, d.mean_velocity, numeric_point);
     std::vector<ex> omega_inv;

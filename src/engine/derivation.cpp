@@ -6,6 +6,7 @@
 
 #include "engine/derived_quantities.h"
 #include "engine/perturbation_engine.h"
+#include "series/coefficient_text.h"
 #include "series/polynomial.h"
 #include "solve/harmonic_operator.h"
 #include "series/rings.h"
@@ -49,6 +50,32 @@ HarmonicList harmonics(const Ring& ring, const TrigPoly<Ring>& p) {
     return out;
 }
 
+// The same harmonics as harmonics(), as canonical texts written from the
+// symbolic ring's FLINT form where CoefficientText can (else through GiNaC,
+// coefficient by coefficient).
+std::vector<HarmonicText> harmonic_texts(const SymbolicRing& ring, const TrigPoly<SymbolicRing>& p,
+                                         CoefficientText& writer) {
+    using Ring = SymbolicRing;
+    const auto text = [&](const Ring::Elem& x) {
+        if (auto t = writer.text(x)) return std::move(*t);
+        return canonical_string(reported<Ring>(Ring::to_ex(x)));
+    };
+    std::vector<HarmonicText> out;
+    const auto i = ring.constant(I);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (Ring::is_zero(p[k])) continue;
+        if (k == 0) {
+            std::string mean = text(Ring::real_part_times2(p[0]) * ring.rational(1, 2));
+            if (mean != "0") out.push_back({0, std::move(mean), "0"});
+        } else {
+            std::string c = text(Ring::real_part_times2(p[k]));
+            std::string s = text(Ring::real_part_times2(i * p[k]));
+            if (c != "0" || s != "0") out.push_back({static_cast<int>(k), std::move(c), std::move(s)});
+        }
+    }
+    return out;
+}
+
 // Every function's and output's coefficients, kept in the ring (with a copy
 // of the ring, which owns their denominator basis) and converted to GiNaC
 // when the table is first read.
@@ -72,6 +99,19 @@ void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
             for (const auto& p : orders) list.push_back(harmonics(ring, p));
         }
     });
+    if constexpr (std::is_same_v<Ring, SymbolicRing>) {
+        d.series.texts_on_first_read([kept, ring = engine.ring()](SeriesTable::TextMap& table) {
+            CoefficientText writer(ring.basis());
+            for (const auto& [name, orders] : *kept) {
+                auto& list = table[name];
+                for (const auto& p : orders) {
+                    list.push_back(harmonic_texts(ring, p, writer));
+                    if (!writer.usable()) return false;
+                }
+            }
+            return true;
+        });
+    }
 }
 
 // The forcing's first-harmonic amplitude r0 = (2/scale)|X_1(small)| and the

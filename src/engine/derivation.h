@@ -42,9 +42,35 @@ struct DerivationOptions {
 // table is converted to GiNaC on its first read: that conversion costs more
 // than everything a summary prints (which reads none of it), 39% of a
 // symbolic order-6 run.
+// One harmonic as its canonical texts (canonical_string of cos and sin).
+struct HarmonicText {
+    int k;
+    std::string cos, sin;
+};
+
 class SeriesTable {
 public:
     using Map = std::map<std::string, std::vector<HarmonicList>>;
+    using TextMap = std::map<std::string, std::vector<std::vector<HarmonicText>>>;
+    // What writes the canonical texts of the table straight from the ring
+    // (the symbolic ring, issue 25); it returns false where it cannot (then
+    // texts() is null and the texts come from map()).
+    void texts_on_first_read(std::function<bool(TextMap&)> fill) {
+        texts_.clear();
+        texts_pending_ = std::move(fill);
+        have_texts_ = false;
+    }
+    // canonical_string of every coefficient of map(), the same harmonics,
+    // without building map(); null if the ring has no such writer.
+    const TextMap* texts() const {
+        if (texts_pending_) {
+            const auto fill = std::move(texts_pending_);
+            texts_pending_ = nullptr;
+            have_texts_ = fill(texts_);
+            if (!have_texts_) texts_.clear();
+        }
+        return have_texts_ ? &texts_ : nullptr;
+    }
     // What fills the table, run on the first read (by every copy that is
     // read before it is filled).
     void fill_on_first_read(std::function<void(Map&)> fill) {
@@ -68,6 +94,9 @@ public:
 private:
     mutable Map map_;
     mutable std::function<void(Map&)> pending_;
+    mutable TextMap texts_;
+    mutable std::function<bool(TextMap&)> texts_pending_;
+    mutable bool have_texts_ = false;
 };
 
 struct Derivation {

@@ -41,6 +41,10 @@ public:
         if (back_.empty() || !has_generator(e)) return e;
         return e.subs(back_);
     }
+    bool is_generator(const ex& s) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return back_.count(s) != 0;
+    }
 
 private:
     static bool has_elementary(const ex& e) {
@@ -345,6 +349,8 @@ RationalFunction RationalFunction::times_ik_power(long k, int m) const {
             return RationalFunction(std::move(im), std::move(re.negate()), f.den, basis_);
     }
 }
+
+bool is_exp_stand_in(const ex& s) { return ExpGenerators::shared().is_generator(s); }
 
 ex RationalFunction::numerator() const {
     const Fraction& f = combined();

@@ -87,4 +87,8 @@ private:
     void add_fraction(const Fraction& f);
 };
 
+// True if the symbol s stands for exp(m) in the ring (to_ex substitutes
+// exp(m) back for it).
+bool is_exp_stand_in(const GiNaC::ex& s);
+
 }  // namespace bristlebot

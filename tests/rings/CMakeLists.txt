@@ -26,3 +26,12 @@ target_link_libraries(test_zero_test PRIVATE bristlebot_series)
 foreach(case identities nonzero_values undecided_refused certified_values)
   bristlebot_doctest_case(rings.zero_test_${case} test_zero_test ${case})
 endforeach()
+
+# Issue 25: the symbolic ring's texts written from the FLINT form against the
+# GiNaC route (canonical_string), byte for byte, on the gallery's models.
+add_executable(test_coefficient_text test_coefficient_text.cpp)
+target_link_libraries(test_coefficient_text PRIVATE bristlebot_emit)
+foreach(case gallery_symbolic partly_numeric json_document)
+  bristlebot_doctest_case(rings.coefficient_text_${case} test_coefficient_text ${case})
+  bristlebot_timeout(600 rings.coefficient_text_${case})
+endforeach()
