@@ -79,18 +79,25 @@ std::vector<HarmonicText> harmonic_texts(const SymbolicRing& ring, const TrigPol
 // Every function's and output's coefficients, kept in the ring (with a copy
 // of the ring, which owns their denominator basis) and converted to GiNaC
 // when the table is first read.
+// The engine's function series are moved out (collect_series is the last
+// reader of the engine): the table does not hold a second copy of them.
 template <class Ring>
-void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
+void collect_series(PerturbationEngine<Ring>& engine, Derivation& d) {
     const Model& m = *d.model;
     const std::size_t K = static_cast<std::size_t>(d.order);
     auto kept = std::make_shared<std::vector<std::pair<std::string, std::vector<TrigPoly<Ring>>>>>();
-    for (std::size_t f = 0; f < m.functions().size(); ++f) {
-        kept->emplace_back(m.functions()[f].name, std::vector<TrigPoly<Ring>>());
-        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.function(f, j));
+    const std::size_t functions = m.functions().size();
+    kept->resize(functions + m.outputs().size());
+    // The outputs first (copied: an output may read a function's series).
+    for (std::size_t o = 0; o < m.outputs().size(); ++o) {
+        auto& [name, orders] = (*kept)[functions + o];
+        name = m.outputs()[o].name;
+        for (std::size_t j = 0; j <= K; ++j) orders.push_back(engine.output(name, j));
     }
-    for (const auto& o : m.outputs()) {
-        kept->emplace_back(o.name, std::vector<TrigPoly<Ring>>());
-        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.output(o.name, j));
+    for (std::size_t f = 0; f < functions; ++f) {
+        auto& [name, orders] = (*kept)[f];
+        name = m.functions()[f].name;
+        for (std::size_t j = 0; j <= K; ++j) orders.push_back(engine.release_function(f, j));
     }
     for (const auto& [name, orders] : *kept) d.series_names.push_back(name);
     d.series.fill_on_first_read([kept, ring = engine.ring()](SeriesTable::Map& table) {
@@ -200,7 +207,6 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
     ExpressionGraph graph(*d.model);
     PerturbationEngine<Ring> engine(graph, ring);
     solve_reporting(engine, d.order, "series", options);
-    collect_series(engine, d);
     collect_forcing(engine, d);
     collect_operators(engine, d);
     const Model& m = *d.model;
@@ -211,6 +217,7 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options) {
             d.mean_velocity.push_back(reported<Ring>(Ring::to_ex(Ring::real_part_times2(p[0]) * ring.rational(1, 2))));
         }
     }
+    collect_series(engine, d);  // last: it moves the function series out of the engine
 }
 
 // The reversal parameter p, the parameter x eliminated through it, and the

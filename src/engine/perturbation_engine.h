@@ -156,6 +156,9 @@ public:
     const HarmonicOperator& harmonic_operator() const { return operator_; }
     // Coefficient of small^j of model function f (unknown or ansatz).
     const Poly& function(std::size_t f, std::size_t j) const { return functions_[f][j]; }
+    // Moves the coefficient out (it reads as zero afterwards): for the last
+    // reader of a finished derivation, instead of a copy.
+    Poly release_function(std::size_t f, std::size_t j) { return std::move(functions_[f][j]); }
     const Poly& output(const std::string& name, std::size_t j) const {
         return evaluator_.coefficient(graph_.output(name), j);
     }
