@@ -14,8 +14,8 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
     if (ring == RingKind::Automatic) ring = numeric_point ? RingKind::Exact : RingKind::Symbolic;
     double t = 0;
     switch (ring) {
-        case RingKind::Double:  // 0.63 s at K = 200, time ~ K^3.4
-            t = 0.63 * std::pow(K / 200, 3.4);
+        case RingKind::Double:  // 0.8-1.07 s user at K = 200 (issue 25, load 4-6; 0.63 s idle), ~ K^3.4
+            t = 0.85 * std::pow(K / 200, 3.4);
             break;
         case RingKind::Float:  // 8 s at K = 100 with 50 digits, ~ K^3.4, about linear in the digits
             t = 8.0 * std::pow(K / 100, 3.4) * std::max(1.0, o.digits / 50.0);
@@ -24,13 +24,14 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
             t = 0.6 * std::pow(K / 32, K <= 32 ? 4.0 : 7.2);
             break;
         case RingKind::Symbolic:
-        case RingKind::Automatic:  // all parameters free: 0.8 s at K = 6, 28 s at K = 8, x6 per order
+        case RingKind::Automatic:  // all parameters free: 0.73-0.80 s at K = 6, 18-27 s at K = 8 (issue 25), x6 per order
             t = 0.8 * std::pow(6.0, K - 6);
             break;
     }
     // The reversal at a numeric point: one means-only derivation in truncated
-    // Taylor series (docs/benchmarks.md): 2.4 s at K = 32, ~ K^5.5 (measured K = 16..32).
-    if (o.reversal && ring == RingKind::Exact) t += 2.4 * std::pow(K / 32, 5.5);
+    // Taylor series (docs/benchmarks.md): 1.2 s at K = 32 (issue 25: 1.8 s user for the
+    // whole run with the reversal and the JSON), ~ K^5.5 (measured K = 16..32).
+    if (o.reversal && ring == RingKind::Exact) t += 1.2 * std::pow(K / 32, 5.5);
     return t;
 }
 
