@@ -6,6 +6,7 @@
 
 #include "engine/derived_quantities.h"
 #include "engine/perturbation_engine.h"
+#include "series/coefficient_text.h"
 #include "series/polynomial.h"
 #include "solve/harmonic_operator.h"
 #include "series/rings.h"
@@ -52,21 +53,54 @@ HarmonicList harmonics(const Ring& ring, const TrigPoly<Ring>& p) {
     return out;
 }
 
+// The same harmonics as harmonics(), as canonical texts written from the
+// symbolic ring's FLINT form where CoefficientText can (else through GiNaC,
+// coefficient by coefficient).
+std::vector<HarmonicText> harmonic_texts(const SymbolicRing& ring, const TrigPoly<SymbolicRing>& p,
+                                         CoefficientText& writer) {
+    using Ring = SymbolicRing;
+    const auto text = [&](const Ring::Elem& x) {
+        if (auto t = writer.text(x)) return std::move(*t);
+        return canonical_string(reported<Ring>(Ring::to_ex(x)));
+    };
+    std::vector<HarmonicText> out;
+    const auto i = ring.constant(I);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (Ring::is_zero(p[k])) continue;
+        if (k == 0) {
+            std::string mean = text(Ring::real_part_times2(p[0]) * ring.rational(1, 2));
+            if (mean != "0") out.push_back({0, std::move(mean), "0"});
+        } else {
+            std::string c = text(Ring::real_part_times2(p[k]));
+            std::string s = text(Ring::real_part_times2(i * p[k]));
+            if (c != "0" || s != "0") out.push_back({static_cast<int>(k), std::move(c), std::move(s)});
+        }
+    }
+    return out;
+}
+
 // Every function's and output's coefficients, kept in the ring (with a copy
 // of the ring, which owns their denominator basis) and converted to GiNaC
 // when the table is first read.
+// The engine's function series are moved out (collect_series is the last
+// reader of the engine): the table does not hold a second copy of them.
 template <class Ring>
-void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
+void collect_series(PerturbationEngine<Ring>& engine, Derivation& d) {
     const Model& m = *d.model;
     const std::size_t K = static_cast<std::size_t>(d.order);
     auto kept = std::make_shared<std::vector<std::pair<std::string, std::vector<TrigPoly<Ring>>>>>();
-    for (std::size_t f = 0; f < m.functions().size(); ++f) {
-        kept->emplace_back(m.functions()[f].name, std::vector<TrigPoly<Ring>>());
-        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.function(f, j));
+    const std::size_t functions = m.functions().size();
+    kept->resize(functions + m.outputs().size());
+    // The outputs first (copied: an output may read a function's series).
+    for (std::size_t o = 0; o < m.outputs().size(); ++o) {
+        auto& [name, orders] = (*kept)[functions + o];
+        name = m.outputs()[o].name;
+        for (std::size_t j = 0; j <= K; ++j) orders.push_back(engine.output(name, j));
     }
-    for (const auto& o : m.outputs()) {
-        kept->emplace_back(o.name, std::vector<TrigPoly<Ring>>());
-        for (std::size_t j = 0; j <= K; ++j) kept->back().second.push_back(engine.output(o.name, j));
+    for (std::size_t f = 0; f < functions; ++f) {
+        auto& [name, orders] = (*kept)[f];
+        name = m.functions()[f].name;
+        for (std::size_t j = 0; j <= K; ++j) orders.push_back(engine.release_function(f, j));
     }
     for (const auto& [name, orders] : *kept) d.series_names.push_back(name);
     d.series.fill_on_first_read([kept, ring = engine.ring()](SeriesTable::Map& table) {
@@ -75,6 +109,19 @@ void collect_series(const PerturbationEngine<Ring>& engine, Derivation& d) {
             for (const auto& p : orders) list.push_back(harmonics(ring, p));
         }
     });
+    if constexpr (std::is_same_v<Ring, SymbolicRing>) {
+        d.series.texts_on_first_read([kept, ring = engine.ring()](SeriesTable::TextMap& table) {
+            CoefficientText writer(ring.basis());
+            for (const auto& [name, orders] : *kept) {
+                auto& list = table[name];
+                for (const auto& p : orders) {
+                    list.push_back(harmonic_texts(ring, p, writer));
+                    if (!writer.usable()) return false;
+                }
+            }
+            return true;
+        });
+    }
 }
 
 // The forcing's first-harmonic amplitude r0 = (2/scale)|X_1(small)| and the
@@ -166,7 +213,6 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options, cons
     PerturbationEngine<Ring> engine(graph, ring);
     if (rows) engine.use_exact_solvability(*rows);
     solve_reporting(engine, d.order, "series", options);
-    collect_series(engine, d);
     collect_forcing(engine, d);
     collect_operators(engine, d);
     const Model& m = *d.model;
@@ -183,6 +229,7 @@ void run(const Ring& ring, Derivation& d, const DerivationOptions& options, cons
             d.mean_velocity.push_back(reported<Ring>(Ring::to_ex(Ring::real_part_times2(p[0]) * ring.rational(1, 2))));
         }
     }
+    collect_series(engine, d);  // last: it moves the function series out of the engine
 }
 
 // The reversal parameter p, the parameter x eliminated through it, and the

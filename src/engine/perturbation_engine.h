@@ -176,6 +176,9 @@ public:
         const Poly& p = functions_[graph_.model().functions().size() + c][j];
         return p.size() ? p[0] : zero;
     }
+    // Moves the coefficient out (it reads as zero afterwards): for the last
+    // reader of a finished derivation, instead of a copy.
+    Poly release_function(std::size_t f, std::size_t j) { return std::move(functions_[f][j]); }
     const Poly& output(const std::string& name, std::size_t j) const {
         return evaluator_.coefficient(graph_.output(name), j);
     }
