@@ -26,7 +26,7 @@ set_target_properties(bristlebot_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUT
                       CXX_VISIBILITY_PRESET default VISIBILITY_INLINES_HIDDEN OFF)
 target_link_libraries(bristlebot_python PRIVATE bristlebot_app bristlebot_warnings)
 
-set(python_sources __init__.py)
+set(python_sources __init__.py _ginac_syntax.py)
 foreach(f ${python_sources})
   configure_file(bristlebot/${f} ${package_dir}/${f} COPYONLY)
 endforeach()

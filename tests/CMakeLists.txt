@@ -76,6 +76,7 @@ add_subdirectory(model)
 add_subdirectory(rings)
 add_subdirectory(gallery)
 add_subdirectory(reliability)
+add_subdirectory(docs)
 
 add_executable(check_forced check/check_forced.cpp)
 target_link_libraries(check_forced PRIVATE bristlebot_check bristlebot_emit)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 
 namespace bristlebot::generated::bristlebot_order2 {
 
@@ -13,12 +14,14 @@ constexpr int order = 2;
 constexpr int max_harmonic = 2;
 
 // The parameters left symbolic by the derivation.
+// Defaults: the model's example point where it gives the parameter, else NaN, so that a
+// result from a member left unset is NaN, never a plausible number.
 struct Parameters {
-    double xi = 0;
-    double lambda = 0;
-    double omega = 0;
-    double c = 0;
-    double tan_alpha = 0;
+    double xi = std::numeric_limits<double>::quiet_NaN();
+    double lambda = std::numeric_limits<double>::quiet_NaN();
+    double omega = std::numeric_limits<double>::quiet_NaN();
+    double c = std::numeric_limits<double>::quiet_NaN();
+    double tan_alpha = std::numeric_limits<double>::quiet_NaN();
 };
 // Sets a parameter by name; false if there is no such free parameter.
 bool set_parameter(Parameters& p, const char* name, double value);

@@ -2,11 +2,12 @@ set title '5 g lab bristle-bot (the numerics test robot): mean speed against mot
 set xlabel 'motor frequency f [Hz]'
 set ylabel 'mean speed v̄ [mm/s]'
 set grid
-set key outside right top
+set key below horizontal
 set xzeroaxis lt -1
 set xrange [3:14]
 set arrow from 7.990699163, graph 0 to 7.990699163, graph 1 nohead dt 2 lw 2 lc rgb '#555555'
 set label 'series f_{inv} = 7.991 Hz' at 7.990699163, graph 0.93 offset 0.5,0 font ',12'
+set arrow from 8.06460307, graph 0 to 8.06460307, graph 1 nohead dt 3 lw 2 lc rgb 'black'
 set label 'simulated sign change 8.065 Hz' at 8.06460307, graph 0.07 offset 0.5,0 font ',12'
 plot '-' using 1:2 with lines lw 2 lc 1 title 'series, order r_0^{2}', \
      '-' using 1:2 with lines lw 2 lc 2 title 'series, order r_0^{4}', \

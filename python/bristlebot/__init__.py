@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from . import _core
+from . import _core, _ginac_syntax
 from ._core import Error, InternalError, ModelError, NumericFailure, UsageError
 
 __all__ = [
@@ -120,6 +120,12 @@ def sympify(text, symbols=()):
     names = {"Pi": sympy.pi}
     for s in symbols:
         names[s] = sympy.Symbol(s)
+    # One pass that builds each sum and product whole (_ginac_syntax: the same canonical
+    # expression, without sympify's quadratic pairwise sums); sympy's parser for anything else.
+    try:
+        return _ginac_syntax.parse(str(text), dict(names, I=sympy.I))
+    except ValueError:
+        pass
     names["lambda__bristlebot"] = sympy.Symbol("lambda")
     names.pop("lambda", None)
     return sympy.sympify(re.sub(r"\blambda\b", "lambda__bristlebot", str(text)), locals=names)

@@ -51,27 +51,10 @@ std::string verify_document(const VerifyRequest& request) {
     return app::run_verification(model, point, opts).json().dump(1) + "\n";
 }
 
-namespace {
-
-// A robot given by path (contains '/' or ends in .json) or by the name of
-// one of the example robots, DIR/robots/NAME.json in the model library.
-std::string robot_file(const std::string& path_or_name) {
-    const bool is_path = path_or_name.find('/') != std::string::npos ||
-                         (path_or_name.size() > 5 && path_or_name.substr(path_or_name.size() - 5) == ".json");
-    if (is_path) return path_or_name;
-    for (const auto& d : derivations_dirs()) {
-        const fs::path candidate = d / "robots" / (path_or_name + ".json");
-        if (fs::is_regular_file(candidate)) return candidate.string();
-    }
-    throw UsageError("robot '" + path_or_name + "' not found (a path or a name under derivations/robots/)");
-}
-
-}  // namespace
-
 SweepTable sweep_table(const SweepRequest& request) {
     physical::Robot robot;
     if (!request.robot.empty())
-        robot = physical::read_robot_file(robot_file(request.robot));
+        robot = physical::read_robot_file(robot_file_path(request.robot));
     else
         robot.name = "set=...";
     if (!request.set.empty()) physical::apply_overrides(robot, request.set);

@@ -49,6 +49,8 @@ public:
     // per-order reports may print one line of its own, cleared at the end.
     bool enabled() const { return enabled_; }
     void mark_drawn() { drawn_ = true; }
+    // Erases the progress line (before the summary is printed on the same terminal).
+    void clear();
 
 private:
     bool enabled_, drawn_ = false;

@@ -33,8 +33,12 @@ void check_cost(const std::string& request, double seconds, bool yes) {
 
 OrderProgress::OrderProgress() : enabled_(isatty(fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()) {}
 
-OrderProgress::~OrderProgress() {
+OrderProgress::~OrderProgress() { clear(); }
+
+void OrderProgress::clear() {
     if (drawn_) std::fprintf(stderr, "\r%*s\r", 70, "");
+    std::fflush(stderr);
+    drawn_ = false;
 }
 
 void OrderProgress::attach(DerivationOptions& options) {

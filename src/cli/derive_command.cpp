@@ -35,13 +35,15 @@ struct DeriveOptions {
 
 Runner add_derive_command(CLI::App& app) {
     auto o = std::make_shared<DeriveOptions>();
-    app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->default_str("4");
+    app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->type_name("INT")->default_str("4");
     app.add_option(
         "--at", o->at,
-        "Parameter values NAME=VALUE,... (xi, lambda, omega, c, alpha [radians], tan_alpha); exact rationals "
-        "(3/2) or decimals. Left-out parameters stay symbolic; with --at, xi = lambda*omega^2 unless given, "
-        "and omega = sqrt(xi/lambda) if only xi and lambda are given. Default if omitted: the model's example "
-        "point, if it declares one (the summary and the JSON say so)");
+        "Parameter values NAME=VALUE,... by the model's names (an angle in radians, or its tangent); exact "
+        "rationals (3/2) or decimals. Left-out parameters stay symbolic; with --at, a model's `reversal` "
+        "relation fills in its eliminated parameter (the bristle-bot's xi = lambda*omega^2) unless given. "
+        "Default if omitted: the model's example point, if it declares one (the summary and the JSON say so)");
+    // `--at xi=2 --at lambda=1/2` is `--at xi=2,lambda=1/2`.
+    app.get_option("--at")->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(',');
     app.add_flag("--symbolic", o->symbolic, "Every parameter symbolic, even for a model with an example point");
     app.add_option("--json", o->json, "Write the JSON document to FILE ('-' for stdout)");
     app.add_option("--route", o->route,
@@ -53,7 +55,7 @@ Runner add_derive_command(CLI::App& app) {
     app.add_flag("--numeric", o->numeric, "Floating-point coefficients (complex double, or CLN floats with --digits)");
     app.add_option("--digits", o->digits, "Decimal digits of the CLN floating-point ring (with --numeric)");
     app.add_flag("--check", o->check, "Also run the independent residual self-check");
-    app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency series");
+    app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal series (models with a `reversal` statement)");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     app.add_flag("--yes", o->yes,
                  "Run even if the request is estimated to take longer than the limit (README, Limits)");
@@ -92,6 +94,7 @@ Runner add_derive_command(CLI::App& app) {
             }
             report = check_residual(d);
         }
+        progress.clear();
         if (!o->json.empty()) {
             write_output_file(o->json, to_json(d).dump(1) + "\n", o->force);
             if (o->json == "-") return (o->check && !report.ok) ? 1 : 0;

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 namespace bristlebot::cli {
 
@@ -32,16 +33,19 @@ struct ExportOptions {
 
 Runner add_export_command(CLI::App& app) {
     auto o = std::make_shared<ExportOptions>();
-    app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->default_str("4");
+    app.add_option("--order,-K", o->order, "Expansion order K (non-negative integer)")->type_name("INT")->default_str("4");
     app.add_option("--at", o->at,
                    "Parameter values NAME=VALUE,... (as for derive); left-out parameters stay symbolic. Default if "
                    "omitted: the model's example point, if it declares one");
+    // `--at xi=2 --at lambda=1/2` is `--at xi=2,lambda=1/2`.
+    app.get_option("--at")->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(',');
     app.add_flag("--symbolic", o->symbolic, "Every parameter symbolic, even for a model with an example point");
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
     app.add_option("--latex", o->latex, "Write a standalone LaTeX document to FILE ('-' for stdout)");
     app.add_option("--cpp", o->cpp, "Write C++ code (BASENAME.h, BASENAME.cpp) into directory DIR");
     app.add_option("--basename", o->basename, "File stem of the C++ files (default <model>_order<K>)");
-    app.add_option("--format", o->format, "Output format for --output-style use: latex or cpp (optional check)");
+    app.add_option("--format", o->format,
+                   "A check for scripts: fail unless this output (latex, cpp, sympy, mathematica or matlab) is requested");
     app.add_option("--sympy", o->sympy, "Write a Python module of exact sympy expressions to FILE.py ('-' for stdout)");
     app.add_option("--mathematica", o->mathematica, "Write Wolfram Language definitions to FILE.wl ('-' for stdout)");
     app.add_option("--matlab", o->matlab,
@@ -50,13 +54,18 @@ Runner add_export_command(CLI::App& app) {
     app.add_flag("--yes", o->yes,
                  "Run even if the request is estimated to take longer than the limit (README, Limits)");
     return [o]() {
-        if (!o->format.empty() && o->format != "latex" && o->format != "cpp")
-            throw UsageError("unknown export format '" + o->format + "' (expected latex or cpp)");
+        const std::map<std::string, const std::string*> formats = {{"latex", &o->latex},
+                                                                   {"cpp", &o->cpp},
+                                                                   {"sympy", &o->sympy},
+                                                                   {"mathematica", &o->mathematica},
+                                                                   {"matlab", &o->matlab}};
+        if (!o->format.empty() && !formats.count(o->format))
+            throw UsageError("unknown export format '" + excerpt(o->format) +
+                             "' (expected latex, cpp, sympy, mathematica or matlab)");
         if (o->latex.empty() && o->cpp.empty() && o->sympy.empty() && o->mathematica.empty() && o->matlab.empty())
             throw UsageError(
                 "export needs --latex FILE or --cpp DIR (or --sympy FILE.py, --mathematica FILE.wl, --matlab DIR)");
-        if (!o->format.empty() &&
-            ((o->format == "latex" && o->latex.empty()) || (o->format == "cpp" && o->cpp.empty())))
+        if (!o->format.empty() && formats.at(o->format)->empty())
             throw UsageError("--format " + o->format + " needs --" + o->format);
         namespace fs = std::filesystem;
         const int order = parse_order(o->order);

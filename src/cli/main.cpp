@@ -25,9 +25,10 @@ void refuse_empty_values(const CLI::App& command) {
 int main(int argc, char** argv) {
     using namespace bristlebot;
     CLI::App app{
-        "bristlebot: a symbolic-numeric perturbation engine for the bristle-bot of Cicconofri & DeSimone.\n"
-        "Derives the periodic solution as a power series in the forcing amplitude eta by harmonic balance,\n"
-        "exports it, and verifies it against direct numerical integration.",
+        "bristlebot: a symbolic-numeric perturbation engine. Derives the periodic solution of a model file\n"
+        "(--model; default: the bristle-bot of Cicconofri & DeSimone) as a power series in the model's small\n"
+        "parameter by harmonic balance, exports it (LaTeX, C++, sympy, Wolfram, MATLAB), and verifies it\n"
+        "against direct numerical integration. Models: derivations/*.model and docs/models.md.",
         "bristlebot"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "bristlebot 0.1.0");
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
         runners[sub] = make(*sub);
     };
     add("derive", "Expand the model to order K and print or write the series (JSON).", cli::add_derive_command);
-    add("export", "Write the series to order K as a LaTeX document (--latex) or C++ code (--cpp).",
+    add("export",
+        "Write the series to order K as a LaTeX document (--latex), C++ code (--cpp), a sympy module (--sympy), "
+        "Wolfram definitions (--mathematica) or MATLAB/Octave functions (--matlab).",
         cli::add_export_command);
     add("verify",
         "Check the series against direct numerical integration: observed convergence orders, reversal, Floquet "
@@ -47,7 +50,9 @@ int main(int argc, char** argv) {
         "A physical robot (SI units): mean speed against motor frequency from the series and, with --simulate, the "
         "dimensional model; CSV and plots.",
         cli::add_sweep_command);
-    add("radius", "Estimate the radius of convergence in eta (root test, Domb-Sykes, Pade poles) at a numeric point.",
+    add("radius",
+        "Estimate the radius of convergence in the small parameter (root test, Domb-Sykes, Pade poles) at a numeric "
+        "point.",
         cli::add_radius_command);
     try {
         app.parse(argc, argv);

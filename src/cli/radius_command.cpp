@@ -27,13 +27,14 @@ Runner add_radius_command(CLI::App& app) {
     auto o = std::make_shared<RadiusOptions>();
     app.add_option("--order,-K", o->order,
                    "Expansion order K (at least 22 for an even mean-velocity series; 100 settles the Pade poles of the "
-                   "bristle-bot to ~0.2%)")
-        ->default_str("100");
+                   "bristle-bot to ~0.2%)")->type_name("INT")->default_str("100");
     app.add_option(
         "--at", o->at,
         std::string("Parameter values NAME=VALUE,... (every parameter needs a value). Default if omitted: the "
                     "model's example point; for the bristle-bot ") +
             kPaperPoint);
+    // `--at xi=2 --at lambda=1/2` is `--at xi=2,lambda=1/2`.
+    app.get_option("--at")->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(',');
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
     app.add_option("--digits", o->digits,
                    "Decimal digits of the CLN float ring the coefficients are derived in (0: complex double)")

@@ -3,6 +3,7 @@
 // integration of the dimensional model (src/physical/sweep.h).
 #include "base/user_text.h"
 #include "cli/command.h"
+#include "model/model_library.h"
 #include "physical/gnuplot.h"
 #include "app/bristlebot/robot_file.h"
 #include "app/bristlebot/sweep.h"
@@ -91,14 +92,16 @@ std::string summary(const physical::SweepResult& r) {
 
 Runner add_sweep_command(CLI::App& app) {
     auto o = std::make_shared<SweepCliOptions>();
-    app.add_option("--robot", o->robot, "Robot file (JSON, see derivations/robots/ and docs/physical.md)");
+    app.add_option("--robot", o->robot,
+                   "Robot file (JSON, docs/physical.md), or the name of one under derivations/robots/ (toothbrush, "
+                   "lab_robot)");
     app.add_option("--set", o->set,
                    "Robot quantities NAME=VALUE,... in SI units, overriding the file: M [kg], L [m], alpha_deg or "
                    "alpha_rad, k [N m/rad], mu [s/m], g [m/s^2], m_e [kg], e [m], body_length [m]");
     app.add_option("--from", o->from, "Lowest motor frequency [Hz]")->required();
     app.add_option("--to", o->to, "Highest motor frequency [Hz]")->required();
     app.add_option("--points", o->points, "Number of frequencies (linearly spaced)")->default_str("41");
-    app.add_option("--order,-K", o->order, "Series order K (>= 2): curves for r0^2 .. r0^K")->default_str("4");
+    app.add_option("--order,-K", o->order, "Series order K (>= 2): curves for r0^2 .. r0^K")->type_name("INT")->default_str("4");
     app.add_flag("--simulate", o->simulate, "Also integrate the dimensional model at every point");
     app.add_option("--csv", o->csv, "Write the table as CSV to FILE ('-' for stdout)");
     app.add_option("--plot", o->plot, "Plot vbar against frequency with gnuplot to FILE.svg or FILE.png");
@@ -119,7 +122,7 @@ Runner add_sweep_command(CLI::App& app) {
     return [o]() {
         physical::Robot robot;
         if (!o->robot.empty())
-            robot = physical::read_robot_file(o->robot);
+            robot = physical::read_robot_file(robot_file_path(o->robot));
         else
             robot.name = "command line";
         if (!o->set.empty()) physical::apply_overrides(robot, o->set);

@@ -111,22 +111,26 @@ std::string convergence_plot_script(const app::Verification& v) {
 
 Runner add_verify_command(CLI::App& app) {
     auto o = std::make_shared<VerifyOptions>();
-    app.add_option("--order,-K", o->order, "Expansion order K to verify (non-negative integer)")->default_str("4");
+    app.add_option("--order,-K", o->order, "Expansion order K to verify (non-negative integer)")->type_name("INT")->default_str("4");
     app.add_option("--at", o->at,
-                   "Parameter values NAME=VALUE,...; every parameter must be numeric. Default if omitted: the "
-                   "model's example point; for the paper's bristle-bot models (no example statement) the paper's "
-                   "point " + std::string(verify::kPaperPoint) + " (so omega = 2)");
+                   "Parameter values NAME=VALUE,... by the model's names; every parameter must be numeric. Default "
+                   "if omitted: the model's example point; for the paper's bristle-bot models (no example "
+                   "statement) the paper's point " + std::string(verify::kPaperPoint) + " (so omega = 2)");
+    // `--at xi=2 --at lambda=1/2` is `--at xi=2,lambda=1/2`.
+    app.get_option("--at")->multi_option_policy(CLI::MultiOptionPolicy::Join)->delimiter(',');
     app.add_option("--eta", o->eta,
-                   "Decreasing values of eta, comma-separated. Default: eta0 (1, 1/2, 1/4, 1/8) with eta0 the "
-                   "largest of 0.2, 0.1, 0.05, ... where the series' own orders K+1..K+3 predict every observed "
-                   "order in range (the output says which and why)");
+                   "Decreasing values of the model's small parameter (eta, r0, Gamma, ...), comma-separated, at "
+                   "least two. Default: eta0 (1, 1/2, 1/4, 1/8) with eta0 the largest of 0.2, 0.1, 0.05, ... where "
+                   "the series' own orders K+1..K+3 predict every observed order in range (the output says which "
+                   "and why)");
     app.add_option("--json", o->json,
                    "Also write the results as JSON to FILE ('-' for stdout, tables then go to stderr)");
     app.add_option("--model", o->model, "Model file, or a name under derivations/")->default_str("bristlebot");
     app.add_option("--plot", o->plot,
                    "Plot the errors against eta (log axes, predicted slopes) to FILE.svg or FILE.png: each "
                    "unknown's max error and the velocity mean (and the bristle-bot's hand-written checks)");
-    app.add_flag("--no-reversal", o->no_reversal, "Skip the reversal-frequency check");
+    app.add_flag("--no-reversal", o->no_reversal,
+                 "Skip the bristle-bot's reversal-frequency check (the paper's models only)");
     app.add_flag("--force", o->force, "Overwrite an existing --json file");
     app.add_flag("--yes", o->yes,
                  "Run even if the request is estimated to take longer than the limit (README, Limits)");

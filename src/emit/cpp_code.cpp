@@ -5,6 +5,7 @@
 #include "model/canonical_print.h"
 #include "emit/cpp_text.h"
 #include "emit/formula_export.h"
+#include "model/parameter_point.h"
 
 #include <cln/dfloat.h>
 #include <cln/rational.h>
@@ -434,6 +435,13 @@ std::vector<std::pair<std::string, ex>> cpp_entries(const Derivation& d) {
     return out;
 }
 
+// The model's example point (its `example` statement) as exact substitutions;
+// empty if it declares none.
+static exmap example_values(const Model& m) {
+    if (m.example_point().empty()) return {};
+    return ParameterPoint::parse(m.example_point(), m).substitutions();
+}
+
 CppCode cpp_code(const Derivation& d, const std::string& basename) {
     const auto syms = free_symbols(d);
     const auto entries = cpp_entries(d);
@@ -456,7 +464,7 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     h << (syms.empty() ? "none" : "") << ": members of Parameters).\n"
       << "// Regenerate with: " << cpp_comment_text(cpp_regenerate_command(d, basename)) << "\n"
       << "// Namespace bristlebot::generated::" << ns << "; depends only on the standard library.\n"
-      << "#pragma once\n\n#include <cstddef>\n\n"
+      << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n"
       << "namespace bristlebot::generated::" << ns << " {\n\n"
       << "constexpr int order = " << K << ";\nconstexpr int max_harmonic = " << H << ";\n\n"
       << "// The parameters left symbolic by the derivation";
@@ -468,8 +476,23 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
             h << " " << cpp_comment_text(e.name + "=" + v.str());
         }
     }
-    h << ".\nstruct Parameters {\n";
-    for (const auto& sym : syms) h << "    double " << cpp_member_name(sym.name) << " = 0;\n";
+    h << ".\n";
+    const exmap example = example_values(*d.model);
+    if (!syms.empty())
+        h << "// Defaults: the model's example point where it gives the parameter, else NaN, so that a\n"
+             "// result from a member left unset is NaN, never a plausible number.\n";
+    h << "struct Parameters {\n";
+    for (const auto& sym : syms) {
+        const auto it = example.find(sym.symbol);
+        if (it != example.end() && is_a<numeric>(it->second) && ex_to<numeric>(it->second).is_real()) {
+            char v[40];
+            std::snprintf(v, sizeof v, "%.17g", ex_to<numeric>(it->second).to_double());
+            h << "    double " << cpp_member_name(sym.name) << " = " << v << ";  // example point: " << canonical_string(it->second)
+              << "\n";
+        } else {
+            h << "    double " << cpp_member_name(sym.name) << " = std::numeric_limits<double>::quiet_NaN();\n";
+        }
+    }
     h << "};\n// Sets a parameter by name; false if there is no such free parameter.\n"
          "bool set_parameter(Parameters& p, const char* name, double value);\n\n";
     for (const auto& [name, e] : entries) h << "double " << name << "(const Parameters& p);\n";
@@ -477,13 +500,16 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
     for (const auto& name : d.series_names)
         for (int c = 1; c >= 0; --c)
             h << "double " << cpp_name(name) << "_" << cs_name(c) << "(int j, int k, const Parameters& p);\n";
-    h << "double mean_velocity(int j, const Parameters& p);\n\n"
-      << "// All coefficients at once.\nstruct Coefficients {\n";
+    // A model without `velocity` has no mean velocity: no functions that would return 0 for it.
+    const bool velocity = !d.mean_velocity.empty();
+    if (velocity) h << "double mean_velocity(int j, const Parameters& p);\n";
+    h << "\n// All coefficients at once.\nstruct Coefficients {\n";
     for (const auto& name : d.series_names)
         h << "    double " << cpp_name(name) << "_cos[" << K + 1 << "][" << H + 1 << "] = {}, " << cpp_name(name)
           << "_sin[" << K + 1
           << "][" << H + 1 << "] = {};\n";
-    h << "    double mean_velocity[" << K + 1 << "] = {};\n};\nCoefficients coefficients(const Parameters& p);\n\n"
+    if (velocity) h << "    double mean_velocity[" << K + 1 << "] = {};\n";
+    h << "};\nCoefficients coefficients(const Parameters& p);\n\n"
       << "// Truncated series sum_{j<=" << K << "} eta^j x_j(tau) and its tau-derivative.\n";
     for (const auto& series : d.series_names) {
         const std::string name = cpp_name(series);
@@ -492,9 +518,10 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
         h << "double " << name << "(const Parameters& p, double eta, double tau);\n";
         h << "double " << name << "_dot(const Parameters& p, double eta, double tau);\n";
     }
-    h << "// Mean velocity sum_{j<=" << K
-      << "} eta^j <w_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n\n"
-      << "struct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* "
+    if (velocity)
+        h << "// Mean velocity sum_{j<=" << K << "} eta^j <" << *d.model->velocity()
+          << "_j>.\ndouble mean_velocity_sum(const Parameters& p, double eta);\n";
+    h << "\nstruct Entry {\n    const char* name;\n    double (*function)(const Parameters&);\n    const char* "
          "exact;\n};\n"
       << "extern const Entry entries[];\nextern const std::size_t entry_count;\n\n}  // namespace "
          "bristlebot::generated::"
@@ -596,10 +623,12 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
                           << cs_name(c) << "_" << hm.k << "(p);\n";
             s << "    (void)p; (void)j; (void)k;\n    return 0.0;\n}\n\n";
         }
-    s << "double mean_velocity(int j, const Parameters& p) {\n";
-    for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
-        s << "    if (j == " << j << ") return mean_velocity_" << j << "(p);\n";
-    s << (d.mean_velocity.empty() ? "    (void)p; (void)j;\n" : "    (void)p;\n") << "    return 0.0;\n}\n\n";
+    if (velocity) {
+        s << "double mean_velocity(int j, const Parameters& p) {\n";
+        for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
+            s << "    if (j == " << j << ") return mean_velocity_" << j << "(p);\n";
+        s << "    (void)p;\n    return 0.0;\n}\n\n";
+    }
     s << "Coefficients coefficients(const Parameters& p) {\n    Coefficients c;\n";
     for (const auto& series : d.series_names) {
         const std::string name = cpp_name(series);
@@ -649,12 +678,14 @@ CppCode cpp_code(const Derivation& d, const std::string& basename) {
         s << "double " << name << "_dot(const Parameters& p, double eta, double tau) { return " << name
           << "_dot(coefficients(p), eta, tau); }\n\n";
     }
-    s << "double mean_velocity_sum(const Parameters& p, double eta) {\n    double total = 0.0;\n";
-    for (int j = static_cast<int>(d.mean_velocity.size()) - 1; j >= 0; --j)
-        s << "    total = total * eta + "
-          << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
-          << ";\n";
-    s << (d.mean_velocity.empty() ? "    (void)p; (void)eta;\n" : "    (void)p;\n") << "    return total;\n}\n\n";
+    if (velocity) {
+        s << "double mean_velocity_sum(const Parameters& p, double eta) {\n    double total = 0.0;\n";
+        for (int j = static_cast<int>(d.mean_velocity.size()) - 1; j >= 0; --j)
+            s << "    total = total * eta + "
+              << (d.mean_velocity[j].is_zero() ? std::string("0.0") : "mean_velocity_" + std::to_string(j) + "(p)")
+              << ";\n";
+        s << "    (void)p;\n    return total;\n}\n\n";
+    }
     s << "const Entry entries[] = {\n";
     for (const auto& [name, e] : entries) {
         s << "    {" << cpp_string_literal(name) << ", &" << name << ", " << cpp_string_literal(canonical_string(e))

@@ -2,13 +2,18 @@
 
 #include "base/errors.h"
 #include "model/canonical_print.h"
+#include "model/model_library.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
 
 namespace bristlebot {
 
 using namespace GiNaC;
+namespace fs = std::filesystem;
 
 std::vector<CoefficientEntry> coefficient_entries(const Derivation& d) {
     using Kind = CoefficientEntry::Kind;
@@ -48,13 +53,53 @@ std::vector<FreeParameter> free_parameters(const Derivation& d) {
     return out;
 }
 
+// A word for a POSIX shell: as it is when it holds only characters no shell
+// treats specially, else in single quotes (a ' inside as '\''). A control
+// character (a newline in a file name) has no place in a one-line comment: it
+// is written as '?' (such a path has to be typed by hand).
+static std::string shell_word(const std::string& w) {
+    const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](unsigned char c) {
+        return std::isalnum(c) || (c != 0 && std::strchr("_./+-=,:@%", c) != nullptr);
+    });
+    if (plain) return w;
+    std::string out = "'";
+    for (unsigned char c : w) {
+        if (c == '\'') out += "'\\''";
+        else out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
+    }
+    return out + "'";
+}
+
+// What --model must say to load this model again: the name it was looked up by
+// (load_model reads a bare name NAME as DIR/NAME.model of the model library), or
+// else the path as the user gave it, relative to where they ran the export. The
+// model's declared name would not find a model read from a file of their own.
+static std::string model_argument(const Model& m) {
+    const fs::path source(m.source());
+    const std::string stem = source.stem().string();
+    if (source.extension() == ".model")
+        for (const auto& dir : derivations_dirs())
+            if (dir / (stem + ".model") == source) return stem;
+    return m.source();
+}
+
 std::string regenerate_command(const Derivation& d, const std::string& output) {
     std::string at;
     for (const auto& e : d.point.entries())
         if (!e.derived()) at += (at.empty() ? "" : ",") + e.name + "=" + canonical_string(e.value);
-    std::string cmd = "bristlebot export --model " + d.model->name() + " --order " + std::to_string(d.order);
+    std::string cmd = "bristlebot export --model " + shell_word(model_argument(*d.model)) + " --order " +
+                      std::to_string(d.order);
+    // All symbolic for a model with an example point: without --symbolic the
+    // command would use the example point.
+    if (at.empty() && !d.model->example_point().empty()) cmd += " --symbolic";
     if (!at.empty()) cmd += " --at " + at;
     return cmd + " " + output;
+}
+
+std::string example_coefficient_name(const Derivation& d) {
+    if (d.mean_velocity.size() > 2) return "mean_velocity_2";
+    const auto entries = coefficient_entries(d);
+    return entries.empty() ? "mean_velocity_2" : entries.front().name;
 }
 
 std::string provenance_comment(const Derivation& d, const std::string& open, const std::string& close,
@@ -121,6 +166,11 @@ private:
         if (is_a<constant>(e)) {
             if (e.is_equal(Pi)) return s_.pi;
             throw InternalError("formula export: constant " + canonical_string(e));
+        }
+        if (is_a<add>(e) && !s_.sum_call.empty() && e.nops() > 8) {
+            std::string out = s_.sum_call + "(";
+            for (const ex& t : canonical_operands(e)) out += (out.back() == '(' ? "" : ", ") + print(t, kSum);
+            return out + ")";
         }
         if (is_a<add>(e)) {
             prec = kSum;

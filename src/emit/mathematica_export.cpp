@@ -35,7 +35,7 @@ std::string mathematica_export(const Derivation& d) {
     names += "; small parameter " + m.small().get_name() + " -> " + eta + ", " + m.tau().get_name() + " -> " + tau + ".";
     out << "(* " << wolfram_comment_text(names) << " *)\n"
         << "(* Regenerate with: " << wolfram_comment_text(regenerate_command(d, "--mathematica FILE.wl")) << " *)\n"
-        << "(* Load with Get[\"FILE.wl\"]; " << head << "[\"mean_velocity_2\"] is a coefficient. *)\n\n"
+        << "(* Load with Get[\"FILE.wl\"]; " << head << "[\"" << example_coefficient_name(d) << "\"] is a coefficient. *)\n\n"
         << head << "Order = " << d.order << ";\n"
         << head << "Parameters = {";
     for (std::size_t i = 0; i < params.size(); ++i) out << (i ? ", " : "") << wolfram_symbol(params[i].name);

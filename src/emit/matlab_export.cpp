@@ -32,6 +32,8 @@ std::string header(const Derivation& d, const std::string& what) {
 
 std::vector<std::string> matlab_file_names(const Model& model, int order) {
     const std::string stem = cpp_default_basename(model, order);
+    // A model without `velocity` has no mean-velocity function (it would return zeros).
+    if (!model.velocity()) return {stem + "_coefficients.m", stem + "_series.m"};
     return {stem + "_coefficients.m", stem + "_series.m", stem + "_mean_velocity.m"};
 }
 
@@ -77,6 +79,7 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
     s << "  otherwise\n    error('" << stem << "_series: no series %s', f);\nend\nend\n";
     files.push_back({names[1], s.str()});
 
+    if (names.size() < 3) return files;
     std::ostringstream v;
     v << "function v = " << stem << "_mean_velocity(c, eta)\n"
       << header(d, "v = " + stem + "_mean_velocity(c, eta): sum_j eta^j <v_j>, the mean-velocity series.")

@@ -210,8 +210,15 @@ OutputDirectory::OutputDirectory(const std::string& option, const std::string& p
     if (path.empty()) throw UsageError(option + " needs a directory (got an empty string)");
     const fs::path dir(path);
     std::error_code ec;
+    if (path == "-")
+        throw UsageError(option + " writes several files into a directory; '-' (standard output) is not one");
     if (fs::is_directory(dir, ec)) return;
     if (fs::exists(fs::symlink_status(dir, ec))) throw UsageError(option + " " + path + " is not a directory");
+    // `--cpp x.h` would make a directory named x.h: the files' names come from --basename.
+    const std::string ext = dir.extension().string();
+    if (ext == ".h" || ext == ".hpp" || ext == ".cpp" || ext == ".cc" || ext == ".m")
+        throw UsageError(option + " takes a directory, not a file name (got '" + path +
+                         "'; the files are named <model>_order<K>, or by --basename)");
     // The outermost missing ancestor is what a failure must remove.
     fs::path outer = dir;
     for (fs::path p = dir.parent_path(); !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path())

@@ -20,6 +20,7 @@ FormulaSyntax python_syntax() {
         return o.str();
     };
     s.functions["abs"] = "Abs";
+    s.sum_call = "Add";
     s.symbol = python_identifier;
     return s;
 }
@@ -50,9 +51,11 @@ std::string sympy_export(const Derivation& d) {
     out << provenance_comment(d, "# ", "", ",\n# ", python_comment_text);
     out << "# Regenerate with: " << python_comment_text(regenerate_command(d, "--sympy FILE.py")) << "\n"
         << "# Every coefficient is exact (sympy Rational); import this module, e.g.\n"
-        << "#   /usr/bin/python3 -c 'import FILE; print(FILE.mean_velocity[2])'\n"
-        << "from sympy import Abs, Integer, Rational, Symbol, atan, atan2, cos, cosh, exp, log, pi, sin, sinh, sqrt, "
-           "tan, tanh\n\n"
+        << "#   /usr/bin/python3 -c 'import FILE; print(FILE."
+        << (d.mean_velocity.size() > 2 ? "mean_velocity[2]" : "coefficients[\"" + example_coefficient_name(d) + "\"]")
+        << ")'\n"
+        << "from sympy import Abs, Add, Integer, Rational, Symbol, atan, atan2, cos, cosh, exp, log, pi, sin, sinh, "
+           "sqrt, tan, tanh\n\n"
         << "order = " << d.order << "\n"
         << small << " = Symbol(" << python_string_literal(m.small().get_name()) << ", real=True)\n"
         << tau << " = Symbol(" << python_string_literal(m.tau().get_name()) << ", real=True)\n"

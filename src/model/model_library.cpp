@@ -37,4 +37,15 @@ std::shared_ptr<const Model> load_model(const std::string& path_or_name) {
     return std::make_shared<const Model>(Model::from_file(p.string()));
 }
 
+std::string robot_file_path(const std::string& path_or_name) {
+    const bool is_path = path_or_name.find('/') != std::string::npos ||
+                         (path_or_name.size() > 5 && path_or_name.substr(path_or_name.size() - 5) == ".json");
+    if (is_path) return path_or_name;
+    for (const auto& d : derivations_dirs()) {
+        const fs::path candidate = d / "robots" / (path_or_name + ".json");
+        if (fs::is_regular_file(candidate)) return candidate.string();
+    }
+    throw UsageError("robot '" + path_or_name + "' not found (a path or a name under derivations/robots/)");
+}
+
 }  // namespace bristlebot

@@ -22,4 +22,9 @@ std::vector<std::filesystem::path> derivations_dirs();
 // never the current directory. UsageError if not found, ModelError if malformed.
 std::shared_ptr<const Model> load_model(const std::string& path_or_name);
 
+// A robot file (`sweep --robot`, Python's sweep(robot)): a path (contains '/'
+// or ends in .json) as is; a bare name NAME is DIR/robots/NAME.json for the
+// first directory of derivations_dirs() that has it. UsageError if not found.
+std::string robot_file_path(const std::string& path_or_name);
+
 }  // namespace bristlebot

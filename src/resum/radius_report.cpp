@@ -83,7 +83,13 @@ RadiusReport analyse_radius(const Derivation& d) {
     r.model = m.name();
     r.ring = d.ring;
     r.order = d.order;
-    for (const auto& e : d.point.entries()) r.parameters.emplace_back(e.name, exact_string(e.value));
+    // In the model's declaration order, as derive's summary prints them.
+    for (const auto& p : m.parameters())
+        r.parameters.emplace_back(p.name, exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions())));
+    for (const auto& a : m.angles())
+        r.parameters.emplace_back(a.tan_symbol.get_name(),
+                                  exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions())));
+    r.small = m.small().get_name();
     if (m.velocity()) {
         const CoefficientSequence mean = mean_sequence(d);
         if (static_cast<int>(mean.b.size()) < kMinCoefficients)
@@ -118,11 +124,11 @@ RadiusReport analyse_radius(const Derivation& d) {
 
 std::string format_table(const RadiusReport& r) {
     std::ostringstream out;
-    out << "model      " << r.model << "\norder      " << r.order << " in eta (coefficient ring: " << r.ring
+    out << "model      " << r.model << "\norder      " << r.order << " in " << r.small << " (coefficient ring: " << r.ring
         << ")\nparameters ";
     for (std::size_t i = 0; i < r.parameters.size(); ++i)
         out << (i ? ", " : "") << r.parameters[i].first << " = " << r.parameters[i].second;
-    out << "\nradius of convergence in eta (estimate +- settling over the last orders):\n";
+    out << "\nradius of convergence in " << r.small << " (estimate +- settling over the last orders):\n";
     char line[256];
     std::snprintf(line, sizeof line, "  %-10s %-24s %-24s %-24s %s\n", "series", "root test", "Domb-Sykes", "Pade pole",
                   "best");

@@ -33,6 +33,7 @@ struct RadiusReport {
     std::string model, ring;
     int order = 0;
     std::vector<std::pair<std::string, std::string>> parameters;  // name, exact value
+    std::string small = "eta";  // the model's small parameter
     std::vector<SeriesRadius> series;
     std::vector<PhysicalBound> bounds;
 };

@@ -88,8 +88,9 @@ TEST_CASE(GALLERY_MODEL) {
             }
             columns[c++].error.push_back(err);
         }
-        if (GALLERY_HAS_VELOCITY)
-            columns[c].error.push_back(std::abs(periodic_mean(velocity) - gen::mean_velocity_sum(p, eta)));
+#if GALLERY_HAS_VELOCITY  // a model without velocity exports no mean_velocity_sum
+        columns[c].error.push_back(std::abs(periodic_mean(velocity) - gen::mean_velocity_sum(p, eta)));
+#endif
     }
 
     const double floor = 1e-11 * scale, need = K + 1 - 0.3;

@@ -17,6 +17,14 @@ check "Domb-Sykes extrapolation of mean(x) gives 1.5000" "grep 'mean(x) ' $tmp/t
 check "output byte-identical across runs" "cmp -s $tmp/t1 $tmp/t2"
 "$B" radius --model modulated_pole --at a=3/2 --order 40 --digits 30 --json "$tmp/r.json"
 check "JSON has a radius per series" "grep -q '\"radius\"' $tmp/r.json && grep -q '\"variable\": \"eta^2\"' $tmp/r.json"
+# At the defaults (K = 100, 50 digits) the Pade pole of x is the proved radius a (docs/radius.md):
+# summed in long double, the nearly cancelling harmonics at tau = pi/4 left noise that gave a
+# stable spurious pole 5 % inside (1.42723 for a = 3/2, 0.56379 for a = 3/5; issue 24, finding 5).
+for a in 3/2 3/5; do
+    want=$(awk -v f="$a" 'BEGIN { split(f, p, "/"); printf "%.5f", p[1] / p[2] }')
+    "$B" radius --model modulated_pole --at a=$a > "$tmp/d"
+    check "defaults, a = $a: Pade pole of x is $want" "grep '^  x ' $tmp/d | awk '{ exit !(\$8 == \"$want\") }'"
+done
 
 errors() {  # description, then the arguments
     what="$1"; shift

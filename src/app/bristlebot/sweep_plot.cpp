@@ -21,7 +21,9 @@ std::string sweep_gnuplot_script(const SweepResult& r) {
     const double f_inv = r.reversal.Omega_4 / (2 * M_PI);
     s << "set title " << gnuplot_string(r.robot.name + ": mean speed against motor frequency") << " noenhanced\n"
       << "set xlabel 'motor frequency f [Hz]'\nset ylabel 'mean speed v̄ [mm/s]'\n"
-      << "set grid\nset key outside right top\nset xzeroaxis lt -1\n"
+      // The key below the plot (beside it, it took almost half the width and the centred title
+      // was clipped at the left edge).
+      << "set grid\nset key below horizontal\nset xzeroaxis lt -1\n"
       << "set xrange [" << fmt(r.options.from_hz) << ":" << fmt(r.options.to_hz) << "]\n";
     if (f_inv > r.options.from_hz && f_inv < r.options.to_hz) {
         s << "set arrow from " << fmt(f_inv) << ", graph 0 to " << fmt(f_inv)
@@ -30,7 +32,8 @@ std::string sweep_gnuplot_script(const SweepResult& r) {
           << ", graph 0.93 offset 0.5,0 font ',12'\n";
     }
     for (double h : r.simulated_reversal_hz)
-        s << "set label 'simulated sign change " << fmt(std::round(h * 1000) / 1000) << " Hz' at " << fmt(h)
+        s << "set arrow from " << fmt(h) << ", graph 0 to " << fmt(h) << ", graph 1 nohead dt 3 lw 2 lc rgb 'black'\n"
+          << "set label 'simulated sign change " << fmt(std::round(h * 1000) / 1000) << " Hz' at " << fmt(h)
           << ", graph 0.07 offset 0.5,0 font ',12'\n";
     // Points outside the model's regime: a gap in the curves (gnuplot breaks
     // a line at a blank data line) and a grey cross on the axis.

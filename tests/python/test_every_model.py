@@ -1,0 +1,126 @@
+"""Every gallery model on every surface (issue 24, item 3): the command line's
+derive, export (C++, sympy, Wolfram, MATLAB) and verify, the Python module's
+derive, and the "Regenerate with" line of each export header, at the model's
+point of docs/models.md.
+
+Each check compares two independent routes: Python's document with the CLI's
+(byte for byte), the sympy export's coefficients with the JSON's exact strings
+(exactly, through sympy), and each export with the one its own regenerate line
+writes (byte for byte). verify is judged by its own pass rule (exit 0)."""
+import json
+import os
+import re
+import shlex
+import subprocess
+
+import pytest
+import sympy
+
+import bristlebot
+from conftest import CLI, run_cli
+
+# name -> (the point of docs/models.md, order for derive/export)
+MODELS = {
+    "bristlebot": ("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 4),
+    "bristlebot_forced": ("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 4),
+    "modulated_pole": ("a=3/2", 4),
+    "duffing": ("mu=1/2,kappa=2,nu=1", 3),
+    "shaken_floor": ("xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=1/3", 2),
+    "bristlebot_transverse": ("xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=1/3,s=1", 2),
+    "twoleg": ("xi=2,lambda=1/2,c1=1/3,c2=2/9,rho=1/2,tan_alpha=3/4,tan_alpha2=4/3", 2),
+    "pendulum": ("p=1/2,d=1/2,c=1/2,tan_alpha=3/4", 3),
+}
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_python_derive_is_the_cli_document(model):
+    at, order = MODELS[model]
+    status, out, err = run_cli("derive", "--model", model, "--order", str(order), "--at", at, "--json", "-")
+    assert status == 0, err
+    assert bristlebot.derive(model=model, order=order, at=at).to_json() == out
+
+
+def regenerate_line(text, comment):
+    m = re.search(re.escape(comment) + r" Regenerate with: (bristlebot export .*?)(?: \*\))?\n", text)
+    assert m, "no Regenerate line"
+    return m.group(1)
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_exports_and_their_regenerate_lines(model, tmp_path):
+    at, order = MODELS[model]
+    first = tmp_path / "first"
+    first.mkdir()
+    status, _, err = run_cli("export", "--model", model, "--order", str(order), "--at", at,
+                             "--cpp", str(first / "cpp"), "--sympy", str(first / "m.py"),
+                             "--mathematica", str(first / "m.wl"), "--matlab", str(first / "matlab"))
+    assert status == 0, err
+    stem = [p.name for p in (first / "cpp").iterdir() if p.suffix == ".h"][0][:-2]
+    outputs = {  # the file, its comment leader, the placeholder the line uses for it
+        "cpp": (first / "cpp" / (stem + ".h"), "//", "DIR"),
+        "sympy": (first / "m.py", "#", "FILE.py"),
+        "mathematica": (first / "m.wl", "(*", "FILE.wl"),
+        "matlab": (first / "matlab" / (stem + "_coefficients.m"), "%", "DIR"),
+    }
+    for kind, (path, comment, placeholder) in outputs.items():
+        line = regenerate_line(path.read_text(), comment)
+        again = tmp_path / ("again_" + kind)
+        words = shlex.split(line)
+        assert words[0] == "bristlebot"
+        words[0] = CLI
+        words[words.index(placeholder)] = str(again)
+        p = subprocess.run(words, capture_output=True, text=True, timeout=300)
+        assert p.returncode == 0, (line, p.stderr)
+        regenerated = again / path.name if placeholder == "DIR" else again
+        assert regenerated.read_bytes() == path.read_bytes(), "%s: %s writes another file" % (kind, line)
+
+    # The sympy module's coefficients are the JSON's exact strings.
+    status, out, err = run_cli("derive", "--model", model, "--order", str(order), "--at", at, "--json", "-")
+    doc = json.loads(out)
+    p = subprocess.run(["/usr/bin/python3", "-c",
+                        "import json, m; print(json.dumps({k: str(v) for k, v in m.coefficients.items()}))"],
+                       cwd=first, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    exported = json.loads(p.stdout)
+    for name, orders in doc["series"].items():
+        for j, harmonics in enumerate(orders):
+            for h in harmonics:
+                key = "%s_%d_cos_%d" % (name, j, h["k"])
+                assert sympy.simplify(sympy.sympify(exported[key]) - bristlebot.sympify(h["cos"])) == 0, key
+    # No mean-velocity functions for a model without velocity (they would return 0).
+    header = outputs["cpp"][0].read_text()
+    assert ("mean_velocity_sum" in header) == bool(doc["mean_velocity"])
+    assert (first / "matlab" / (stem + "_mean_velocity.m")).exists() == bool(doc["mean_velocity"])
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_cli_verify_passes(model):
+    at, _ = MODELS[model]
+    # Order 4, the order docs/models.md shows for every gallery model (at order 2 the pendulum's
+    # mean stalls near 1.9e-7 at eta = 0.025, observed order 1.67: reported in issue 24's note).
+    args = ["verify", "--model", model, "--order", "4", "--at", at]
+    if model == "bristlebot_transverse":  # outside its asymptotic range at the default eta (docs/models.md)
+        args += ["--eta", "0.05,0.025,0.0125,0.00625"]
+    if model == "bristlebot_forced":  # r0 = 0.2 is outside it too (harmonic 3: orders 4.68-4.70 from 0.2 to 0.1)
+        args += ["--eta", "0.1,0.05,0.025,0.0125"]
+    status, out, err = run_cli(*args)
+    assert status == 0, out[-2000:] + err
+    assert out.rstrip().endswith("verify     passed")
+
+
+def test_regenerate_line_of_a_model_file(tmp_path):
+    """Finding 2: a model read from a file of the user's (here with a space in its name and a
+    file name that is not the declared model name) gets --model as the user gave it, shell-quoted."""
+    model_text = open(os.path.join(os.environ["BRISTLEBOT_SOURCE_DIR"], "derivations", "duffing.model")).read()
+    (tmp_path / "my duffing.model").write_text(model_text)
+    p = subprocess.run([CLI, "export", "--model", "./my duffing.model", "--order", "3", "--at", "mu=1/2,kappa=2,nu=1",
+                        "--sympy", "a.py"], cwd=tmp_path, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    line = regenerate_line((tmp_path / "a.py").read_text(), "#")
+    assert "--model './my duffing.model'" in line, line
+    words = shlex.split(line)
+    words[0] = CLI
+    words[words.index("FILE.py")] = "b.py"
+    p = subprocess.run(words, cwd=tmp_path, capture_output=True, text=True)
+    assert p.returncode == 0, (line, p.stderr)
+    assert (tmp_path / "a.py").read_bytes() == (tmp_path / "b.py").read_bytes()
