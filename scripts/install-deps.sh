@@ -10,6 +10,8 @@ packages=(
   build-essential cmake pkg-config python3 ccache
   libginac-dev libcln-dev libflint-dev libmpfr-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev
   texlive-latex-base texlive-latex-recommended texlive-latex-extra poppler-utils gnuplot-nox
+  # The PNG figures' font (src/physical/gnuplot.cpp; docs/figures/png-environment.txt).
+  fonts-dejavu-core
   pybind11-dev python3-dev python3-numpy python3-pytest python3-sympy python3-matplotlib doctest-dev
   # The formula exports' round trip (ctest emit_formula_exports): Octave (254 MB
   # without recommends) evaluates the MATLAB files.

@@ -164,7 +164,7 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
     const app::TextNotation names = app::annotations(m).text;  // the application's names, if the model declares one
     const std::string eta = m.small().get_name();
     const Summary s(d, out);
-    out << "model      " << m.name() << ": " << m.title() << "\n";
+    out << "model      " << m.name() << (m.title().empty() ? "" : ": " + m.title()) << "\n";
     out << "order      " << d.order << " in " << eta << " (coefficient ring: " << d.ring << ", " << std::fixed
         << std::setprecision(3) << d.seconds << " s)\n";
     out << std::defaultfloat;

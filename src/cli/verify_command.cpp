@@ -85,7 +85,9 @@ std::string convergence_plot_script(const app::Verification& v) {
       << " noenhanced\n"
       << "set logscale xy\nset format y '10^{%L}'\nset xlabel " << gnuplot_string(m.small)
       << " noenhanced\nset ylabel 'error'\nset grid\n"
-      << "set key right bottom box opaque noenhanced\n";
+      // One key entry per curve, its predicted slope (the dashed line) in its title, below the
+      // plot: inside it, the key covered the largest errors.
+      << "set key below noenhanced\n";
     std::string plots;
     int color = 1;
     for (const Curve& c : curves) {
@@ -93,9 +95,11 @@ std::string convergence_plot_script(const app::Verification& v) {
         if (!plots.empty()) plots += ", \\\n     ";
         std::ostringstream line;
         line.precision(10);
-        line << "'-' using 1:2 with linespoints pt 7 lw 2 lc " << color << " title " << gnuplot_string(c.title) << ", "
-             << std::max(y0, 1e-300) << "*(x/" << e0 << ")**" << c.predicted << " with lines dt 2 lc " << color
-             << " title 'slope " << c.predicted << "'";
+        std::ostringstream slope;
+        slope << c.predicted;
+        line << "'-' using 1:2 with linespoints pt 7 lw 2 lc " << color << " title "
+             << gnuplot_string(c.title + " (dashed: slope " + slope.str() + ")") << ", " << std::max(y0, 1e-300)
+             << "*(x/" << e0 << ")**" << c.predicted << " with lines dt 2 lc " << color << " notitle";
         plots += line.str();
         ++color;
     }

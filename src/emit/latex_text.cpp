@@ -30,6 +30,13 @@ std::string latex_text(const std::string& text) {
             case '<': out += "\\textless{}"; break;
             case '>': out += "\\textgreater{}"; break;
             case '|': out += "\\textbar{}"; break;
+            // TeX's ligatures would turn x'' into a closing double quote, `` into an
+            // opening one and -- into a dash: an empty group after the first character
+            // keeps each as typed.
+            case '\'': case '`': case '-':
+                out += ch;
+                if (i < text.size() && (text[i] == '\'' || text[i] == '`' || text[i] == '-')) out += "{}";
+                break;
             default: out += ch;
         }
     }

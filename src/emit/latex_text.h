@@ -4,7 +4,8 @@
 // (\#, \$, \%, \&, \_, \{, \}, \textasciitilde{}, \textasciicircum{},
 // \textbackslash{}); < > | are written as their text commands, since the
 // OT1 font encoding shows other glyphs in their slots (" shows as a closing
-// quote: harmless). A line end or
+// quote: harmless). TeX's ligatures of '' `` -- (a closing or opening double
+// quote, a dash) are broken by an empty group ('{}', so x'' shows as typed). A line end or
 // any other control character would end a paragraph or be an invalid
 // character, so it becomes a space; a character outside ASCII, which
 // `inputenc` may not have set up (an error "Unicode character ... not set up

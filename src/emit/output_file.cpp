@@ -166,8 +166,14 @@ void check_output_path(const std::string& path, bool force) {
             return;
         case Kind::Link:
         case Kind::Regular: {
-            if (!force && !is_standard_stream_name(path))
+            if (!force && !is_standard_stream_name(path)) {
+                struct stat target {};
+                if (kind == Kind::Link && ::stat(path.c_str(), &target) != 0)
+                    throw UsageError("output file " + path +
+                                     " is a symbolic link to a file that does not exist (use --force to write "
+                                     "through it)");
                 throw UsageError("output file " + path + " exists (use --force to overwrite)");
+            }
             if (kind == Kind::Link) {
                 if (access(path.c_str(), W_OK) != 0 && errno != ENOENT) fail(path, reason(errno));
                 return;

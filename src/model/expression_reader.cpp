@@ -220,9 +220,14 @@ private:
         if (digit(ch)) {
             const std::size_t b = i_;
             while (i_ < t_.size() && digit(t_[i_])) ++i_;
-            if (i_ < t_.size() && (t_[i_] == '.' || identifier_char(t_[i_])))
-                fail("malformed number '" + t_.substr(b, i_ + 1 - b) + "'" +
-                     (t_[i_] == '.' ? " (numbers are exact: write a fraction such as 3/2)" : ""));
+            if (i_ < t_.size() && (t_[i_] == '.' || identifier_char(t_[i_]))) {
+                // The whole malformed token (`0.5`, `2x`), not its first character past the digits.
+                const bool decimal = t_[i_] == '.';
+                std::size_t e = i_ + 1;
+                while (e < t_.size() && (t_[e] == '.' || identifier_char(t_[e]))) ++e;
+                fail("malformed number '" + t_.substr(b, e - b) + "'" +
+                     (decimal ? " (numbers are exact: write a fraction such as 3/2)" : ""));
+            }
             return numeric(t_.substr(b, i_ - b).c_str());
         }
         if (identifier_start(ch)) {

@@ -2,5 +2,7 @@
 # sides of model files, checked integration, periodic orbits, Floquet multipliers.
 bristlebot_stage(numerics
   SOURCES periodic_orbit.cpp resonant_orbit.cpp compiled_system.cpp
+          compiled_orbit_dim1.cpp compiled_orbit_dim2.cpp compiled_orbit_dim3.cpp
+          compiled_orbit_dim4.cpp compiled_orbit_dim5.cpp compiled_orbit_dim6.cpp
   DEPENDS base
   LINK Eigen3::Eigen Boost::headers)

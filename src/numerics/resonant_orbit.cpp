@@ -15,7 +15,7 @@ double fourier_coefficient(const std::vector<double>& x, int k, bool sine) {
     return (k == 0 ? 1.0 : 2.0) * s / m;
 }
 
-// The compiled model systems' instantiations are in periodic_orbit.cpp, which
-// shares the integrator of their variational equations.
+// The compiled model systems' instantiations are in compiled_orbit_dim<N>.cpp
+// (compiled_orbit_instances.h), with the periodic orbits that share their integrator.
 
 }  // namespace bristlebot

@@ -22,7 +22,12 @@ std::string terminal_for(const std::string& path) {
     const std::string ext = fs::path(path).extension().string();
     if (ext == ".svg")
         return "set terminal svg size 900,600 dynamic enhanced font 'Helvetica,14' background rgb 'white'";
-    if (ext == ".png") return "set terminal pngcairo size 1200,800 enhanced font 'Helvetica,14' background rgb 'white'";
+    // A PNG is rendered with a named font file's family, DejaVu Sans (Debian's fonts-dejavu-core,
+    // scripts/install-deps.sh), not 'Helvetica', which fontconfig maps to whatever a machine has:
+    // with the same gnuplot, cairo, pango and font packages the PNG is the same bytes
+    // (docs/figures/png-environment.txt, ctest docs.figures).
+    if (ext == ".png")
+        return "set terminal pngcairo size 1200,800 enhanced font 'DejaVu Sans,14' background rgb 'white'";
     throw UsageError("--plot file must end in .svg or .png (got '" + path + "')");
 }
 

@@ -77,15 +77,7 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
     rep.program_size = system.program_size();
     for (const auto& s : system.state()) rep.state.push_back(s.function + std::string(std::size_t(s.derivative), '\''));
     rep.solved_for = system.solved_for();
-    {
-        std::ostringstream os;
-        bool first = true;
-        for (const auto& e : point.entries()) {
-            os << (first ? "" : ", ") << e.name << "=" << exact_string(e.value);
-            first = false;
-        }
-        rep.point = first ? std::string("(no parameters)") : os.str();
-    }
+    rep.point = point.entries().empty() ? std::string("(no parameters)") : point_in_declaration_order(point, *model);
 
     struct Tracked {
         std::string unknown;
@@ -234,6 +226,27 @@ nlohmann::ordered_json to_json(const ModelConvergenceReport& r) {
     return j;
 }
 
+std::string point_in_declaration_order(const ParameterPoint& point, const Model& model) {
+    const auto rank = [&](const std::string& name) -> std::size_t {
+        std::size_t i = 0;
+        for (const auto& p : model.parameters()) {
+            if (p.name == name) return i;
+            ++i;
+        }
+        for (const auto& a : model.angles()) {
+            if (a.name == name || a.tan_symbol.get_name() == name) return i;
+            ++i;
+        }
+        return i;  // not declared: after the declared ones
+    };
+    std::vector<ParameterEntry> entries = point.entries();
+    std::stable_sort(entries.begin(), entries.end(),
+                     [&](const ParameterEntry& a, const ParameterEntry& b) { return rank(a.name) < rank(b.name); });
+    std::string out;
+    for (const auto& e : entries) out += (out.empty() ? "" : ", ") + e.name + "=" + exact_string(e.value);
+    return out;
+}
+
 std::string format_tables(const ModelConvergenceReport& r) {
     std::ostringstream os;
     char buf[256];
@@ -259,17 +272,21 @@ std::string format_tables(const ModelConvergenceReport& r) {
     for (const auto& e : r.errors) {
         std::snprintf(buf, sizeof buf, "%-14s", e.quantity.c_str());
         os << buf;
+        // A starred (below-floor) cell's '*' takes the place of the next column's
+        // separating blank, so its digits stay aligned with the column's others.
+        bool starred = false;
         for (std::size_t i = 0; i < e.error.size(); ++i) {
-            std::string cell = short_number(e.error[i], 4);
             char tmp[64];
-            std::snprintf(tmp, sizeof tmp, "%.3e%s", e.error[i], e.below_floor[i] ? "*" : "");
-            cell = tmp;
+            std::snprintf(tmp, sizeof tmp, "%.3e", e.error[i]);
+            std::string cell = tmp;
             if (!std::isnan(e.order[i])) {
                 std::snprintf(tmp, sizeof tmp, " (%.2f)", e.order[i]);
                 cell += tmp;
             }
-            std::snprintf(buf, sizeof buf, " %19s", cell.c_str());
+            std::snprintf(buf, sizeof buf, starred ? "%19s" : " %19s", cell.c_str());
             os << buf;
+            starred = e.below_floor[i];
+            if (starred) os << '*';
         }
         os << "\n";
     }

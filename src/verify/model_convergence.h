@@ -80,4 +80,10 @@ ModelConvergenceReport run_model_convergence(std::shared_ptr<const Model> model,
 nlohmann::ordered_json to_json(const ModelConvergenceReport& report);
 std::string format_tables(const ModelConvergenceReport& report);
 
+// "NAME=VALUE, ..." of a point in the model's declaration order (parameters,
+// then angles; an entry the model does not declare, such as a derived
+// omega, stays where the point has it relative to the others), as the derive
+// summary lists them; "" for an empty point.
+std::string point_in_declaration_order(const ParameterPoint& point, const Model& model);
+
 }  // namespace bristlebot::verify

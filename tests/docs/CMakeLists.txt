@@ -21,3 +21,8 @@ add_test(NAME docs.extractor_fails_on_wrong_docs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_doc_blocks.py ${CMAKE_CURRENT_SOURCE_DIR}/doc_blocks.py
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(docs.extractor_fails_on_wrong_docs PROPERTIES LABELS docs)
+# docs/figures reproduced byte for byte (the PNGs where the rendering packages
+# are those of docs/figures/png-environment.txt), ~10 s.
+add_test(NAME docs.figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:bristlebot>)
+set_tests_properties(docs.figures PROPERTIES LABELS docs)
+bristlebot_timeout(300 docs.figures)

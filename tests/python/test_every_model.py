@@ -1,12 +1,18 @@
 """Every gallery model on every surface (issue 24, item 3): the command line's
-derive, export (C++, sympy, Wolfram, MATLAB) and verify, the Python module's
-derive, and the "Regenerate with" line of each export header, at the model's
-point of docs/models.md.
+derive, export (C++, sympy, Wolfram, MATLAB), verify and verify --plot, the
+Python module's derive and verify, and the "Regenerate with" line of each
+export header, at each model's default point.
+
+The models are every derivations/*.model (a glob: a model added there is
+covered without editing this file). A model's default point is its `example`
+statement; the paper's bristle-bot models, which declare none, take the paper's
+point (verify's default for them), given with --at.
 
 Each check compares two independent routes: Python's document with the CLI's
 (byte for byte), the sympy export's coefficients with the JSON's exact strings
 (exactly, through sympy), and each export with the one its own regenerate line
 writes (byte for byte). verify is judged by its own pass rule (exit 0)."""
+import glob
 import json
 import os
 import re
@@ -19,25 +25,34 @@ import sympy
 import bristlebot
 from conftest import CLI, run_cli
 
-# name -> (the point of docs/models.md, order for derive/export)
-MODELS = {
-    "bristlebot": ("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 4),
-    "bristlebot_forced": ("xi=2,lambda=1/2,tan_alpha=3/4,c=1/3", 4),
-    "modulated_pole": ("a=3/2", 4),
-    "duffing": ("mu=1/2,kappa=2,nu=1", 3),
-    "shaken_floor": ("xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=1/3", 2),
-    "bristlebot_transverse": ("xi=2,lambda=1/2,omega=2,tan_alpha=3/4,c=1/3,s=1", 2),
-    "twoleg": ("xi=2,lambda=1/2,c1=1/3,c2=2/9,rho=1/2,tan_alpha=3/4,tan_alpha2=4/3", 2),
-    "pendulum": ("p=1/2,d=1/2,c=1/2,tan_alpha=3/4", 3),
-}
+DERIVATIONS = os.path.join(os.environ["BRISTLEBOT_SOURCE_DIR"], "derivations")
+PAPER_POINT = "xi=2,lambda=1/2,tan_alpha=3/4,c=1/3"
+ORDER = 3  # derive and export; verify runs at order 4, the order docs/models.md shows
+
+
+def _point(path):
+    with open(path) as f:
+        declares_example = any(re.match(r"\s*example\b", line) for line in f)
+    return None if declares_example else PAPER_POINT
+
+
+# name -> the --at of its default point (None: the model's example point)
+MODELS = {os.path.basename(p)[:-len(".model")]: _point(p) for p in sorted(glob.glob(os.path.join(DERIVATIONS, "*.model")))}
+
+
+def at_args(model):
+    return [] if MODELS[model] is None else ["--at", MODELS[model]]
+
+
+def test_the_glob_finds_the_gallery():
+    assert {"bristlebot", "duffing", "pendulum", "twoleg"} <= set(MODELS), sorted(MODELS)
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))
 def test_python_derive_is_the_cli_document(model):
-    at, order = MODELS[model]
-    status, out, err = run_cli("derive", "--model", model, "--order", str(order), "--at", at, "--json", "-")
+    status, out, err = run_cli("derive", "--model", model, "--order", str(ORDER), *at_args(model), "--json", "-")
     assert status == 0, err
-    assert bristlebot.derive(model=model, order=order, at=at).to_json() == out
+    assert bristlebot.derive(model=model, order=ORDER, at=MODELS[model]).to_json() == out
 
 
 def regenerate_line(text, comment):
@@ -48,10 +63,10 @@ def regenerate_line(text, comment):
 
 @pytest.mark.parametrize("model", sorted(MODELS))
 def test_exports_and_their_regenerate_lines(model, tmp_path):
-    at, order = MODELS[model]
+    order = ORDER
     first = tmp_path / "first"
     first.mkdir()
-    status, _, err = run_cli("export", "--model", model, "--order", str(order), "--at", at,
+    status, _, err = run_cli("export", "--model", model, "--order", str(order), *at_args(model),
                              "--cpp", str(first / "cpp"), "--sympy", str(first / "m.py"),
                              "--mathematica", str(first / "m.wl"), "--matlab", str(first / "matlab"))
     assert status == 0, err
@@ -75,7 +90,7 @@ def test_exports_and_their_regenerate_lines(model, tmp_path):
         assert regenerated.read_bytes() == path.read_bytes(), "%s: %s writes another file" % (kind, line)
 
     # The sympy module's coefficients are the JSON's exact strings.
-    status, out, err = run_cli("derive", "--model", model, "--order", str(order), "--at", at, "--json", "-")
+    status, out, err = run_cli("derive", "--model", model, "--order", str(order), *at_args(model), "--json", "-")
     doc = json.loads(out)
     p = subprocess.run(["/usr/bin/python3", "-c",
                         "import json, m; print(json.dumps({k: str(v) for k, v in m.coefficients.items()}))"],
@@ -94,18 +109,20 @@ def test_exports_and_their_regenerate_lines(model, tmp_path):
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))
-def test_cli_verify_passes(model):
-    at, _ = MODELS[model]
-    # Order 4, the order docs/models.md shows for every gallery model (at order 2 the pendulum's
-    # mean stalls near 1.9e-7 at eta = 0.025, observed order 1.67: reported in issue 24's note).
-    args = ["verify", "--model", model, "--order", "4", "--at", at]
-    if model == "bristlebot_transverse":  # outside its asymptotic range at the default eta (docs/models.md)
-        args += ["--eta", "0.05,0.025,0.0125,0.00625"]
-    if model == "bristlebot_forced":  # r0 = 0.2 is outside it too (harmonic 3: orders 4.68-4.70 from 0.2 to 0.1)
-        args += ["--eta", "0.1,0.05,0.025,0.0125"]
-    status, out, err = run_cli(*args)
+def test_verify_on_both_interfaces_and_its_plot(model, tmp_path):
+    # verify at the default point and the default eta ladder, as `verify --model NAME --order 4`.
+    plot = tmp_path / "errors.svg"
+    status, out, err = run_cli("verify", "--model", model, "--order", "4", *at_args(model), "--plot", str(plot))
     assert status == 0, out[-2000:] + err
     assert out.rstrip().endswith("verify     passed")
+    svg = plot.read_text()
+    assert svg.startswith("<?xml") and "model " + model in svg, svg[:300]
+    # Python's verify is the CLI's document, byte for byte.
+    status, text, err = run_cli("verify", "--model", model, "--order", "4", *at_args(model), "--json", "-")
+    assert status == 0, err
+    r = bristlebot.verify(model=model, order=4, at=MODELS[model])
+    assert r.ok, r.failures
+    assert r.to_json() == text
 
 
 def test_regenerate_line_of_a_model_file(tmp_path):

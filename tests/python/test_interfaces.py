@@ -90,11 +90,11 @@ def test_default_orders_agree():
     import inspect
     assert inspect.signature(bristlebot.derive).parameters["order"].default == 4
     assert inspect.signature(bristlebot.verify).parameters["order"].default == 4
-    # The command line's defaults, shown by CLI11 as "TEXT=4" on the --order line.
+    # The command line's defaults, shown by CLI11 as "INT=4" on the --order line.
     for command in ("derive", "verify"):
         status, out, _ = run_cli(command, "--help")
         order_line = [line for line in out.splitlines() if "--order" in line]
-        assert status == 0 and order_line and "TEXT=4" in order_line[0], (command, order_line)
+        assert status == 0 and order_line and "INT=4" in order_line[0], (command, order_line)
 
 
 @pytest.mark.parametrize("model", ["duffing", "shaken_floor", "bristlebot_forced", "modulated_pole",

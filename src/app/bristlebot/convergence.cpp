@@ -6,6 +6,7 @@
 
 #include "emit/json_writer.h"
 #include "app/bristlebot/ode_systems.h"
+#include "verify/model_convergence.h"
 #include "verify/verdict.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
@@ -136,15 +137,7 @@ ConvergenceReport run_convergence(std::shared_ptr<const Model> model, const Para
     rep.c = value(symbol(m, "c"));
     if (m.angles().empty()) throw UsageError("verify needs the bristle-bot model (an angle parameter)");
     rep.tan_alpha = value(m.angles().front().tan_symbol);
-    {
-        std::ostringstream os;
-        bool first = true;
-        for (const auto& e : point.entries()) {
-            os << (first ? "" : ", ") << e.name << "=" << exact_string(e.value);
-            first = false;
-        }
-        rep.point = os.str();
-    }
+    rep.point = point_in_declaration_order(point, m);
     const double alpha = std::atan(rep.tan_alpha);
     for (const char* name : {"theta", "w", "n", "f"})
         if (!d.series.count(name)) throw UsageError(std::string("model has no series '") + name + "'");
