@@ -175,9 +175,13 @@ void print_summary(const Derivation& d, const ResidualReport* check, std::ostrea
             << exact_string(GiNaC::ex(p.symbol).subs(d.point.substitutions()));
         first = false;
     }
-    for (const auto& a : m.angles())
+    for (const auto& a : m.angles()) {
         out << ", " << a.tan_symbol.get_name() << " = "
             << exact_string(GiNaC::ex(a.tan_symbol).subs(d.point.substitutions()));
+        // An angle given in radians: the exact results keep its tangent as a symbol (above), the values use it.
+        for (const auto& e : d.point.entries())
+            if (e.name == a.name) out << " (" << a.name << " = " << exact_string(e.value) << " given)";
+    }
     if (first && m.angles().empty()) out << "none";
     out << "\n";
     const std::string origin = app::point_origin_note(d.point, app::kCommandLine);
