@@ -32,7 +32,9 @@ std::string header(const Derivation& d, const std::string& what) {
 
 std::vector<std::string> matlab_file_names(const Model& model, int order) {
     const std::string stem = cpp_default_basename(model, order);
-    std::vector<std::string> names = {stem + "_coefficients.m", stem + "_series.m", stem + "_mean_velocity.m"};
+    std::vector<std::string> names = {stem + "_coefficients.m", stem + "_series.m"};
+    // A model without `velocity` has no mean-velocity function (it would return zeros).
+    if (model.velocity()) names.push_back(stem + "_mean_velocity.m");
     if (!model.constants().empty()) names.push_back(stem + "_constant.m");  // a resonant model's constants
     return names;
 }
@@ -79,6 +81,7 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
     s << "  otherwise\n    error('" << stem << "_series: no series %s', f);\nend\nend\n";
     files.push_back({names[1], s.str()});
 
+    if (names.size() < 3) return files;
     std::ostringstream v;
     v << "function v = " << stem << "_mean_velocity(c, eta)\n"
       << header(d, "v = " + stem + "_mean_velocity(c, eta): sum_j eta^j <v_j>, the mean-velocity series.")

@@ -166,8 +166,14 @@ void check_output_path(const std::string& path, bool force) {
             return;
         case Kind::Link:
         case Kind::Regular: {
-            if (!force && !is_standard_stream_name(path))
+            if (!force && !is_standard_stream_name(path)) {
+                struct stat target {};
+                if (kind == Kind::Link && ::stat(path.c_str(), &target) != 0)
+                    throw UsageError("output file " + path +
+                                     " is a symbolic link to a file that does not exist (use --force to write "
+                                     "through it)");
                 throw UsageError("output file " + path + " exists (use --force to overwrite)");
+            }
             if (kind == Kind::Link) {
                 if (access(path.c_str(), W_OK) != 0 && errno != ENOENT) fail(path, reason(errno));
                 return;
@@ -210,8 +216,15 @@ OutputDirectory::OutputDirectory(const std::string& option, const std::string& p
     if (path.empty()) throw UsageError(option + " needs a directory (got an empty string)");
     const fs::path dir(path);
     std::error_code ec;
+    if (path == "-")
+        throw UsageError(option + " writes several files into a directory; '-' (standard output) is not one");
     if (fs::is_directory(dir, ec)) return;
     if (fs::exists(fs::symlink_status(dir, ec))) throw UsageError(option + " " + path + " is not a directory");
+    // `--cpp x.h` would make a directory named x.h: the files' names come from --basename.
+    const std::string ext = dir.extension().string();
+    if (ext == ".h" || ext == ".hpp" || ext == ".cpp" || ext == ".cc" || ext == ".m")
+        throw UsageError(option + " takes a directory, not a file name (got '" + path +
+                         "'; the files are named <model>_order<K>, or by --basename)");
     // The outermost missing ancestor is what a failure must remove.
     fs::path outer = dir;
     for (fs::path p = dir.parent_path(); !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path())
