@@ -81,15 +81,16 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
     s << "  otherwise\n    error('" << stem << "_series: no series %s', f);\nend\nend\n";
     files.push_back({names[1], s.str()});
 
-    if (names.size() < 3) return files;
-    std::ostringstream v;
-    v << "function v = " << stem << "_mean_velocity(c, eta)\n"
-      << header(d, "v = " + stem + "_mean_velocity(c, eta): sum_j eta^j <v_j>, the mean-velocity series.")
-      << "v = 0 .* eta;\n";
-    for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
-        v << "v = v + eta.^" << j << " .* c.mean_velocity_" << j << ";\n";
-    v << "end\n";
-    files.push_back({names[2], v.str()});
+    if (d.model->velocity()) {
+        std::ostringstream v;
+        v << "function v = " << stem << "_mean_velocity(c, eta)\n"
+          << header(d, "v = " + stem + "_mean_velocity(c, eta): sum_j eta^j <v_j>, the mean-velocity series.")
+          << "v = 0 .* eta;\n";
+        for (std::size_t j = 0; j < d.mean_velocity.size(); ++j)
+            v << "v = v + eta.^" << j << " .* c.mean_velocity_" << j << ";\n";
+        v << "end\n";
+        files.push_back({stem + "_mean_velocity.m", v.str()});
+    }
 
     if (!d.model->constants().empty()) {
         std::ostringstream k;
@@ -105,7 +106,7 @@ std::vector<std::pair<std::string, std::string>> matlab_export(const Derivation&
             }
         }
         k << "  otherwise\n    error('" << stem << "_constant: no constant %s', name);\nend\nend\n";
-        files.push_back({names[3], k.str()});
+        files.push_back({stem + "_constant.m", k.str()});
     }
     return files;
 }
