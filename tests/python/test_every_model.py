@@ -6,7 +6,8 @@ export header, at each model's default point.
 The models are every derivations/*.model (a glob: a model added there is
 covered without editing this file). A model's default point is its `example`
 statement; the paper's bristle-bot models, which declare none, take the paper's
-point (verify's default for them), given with --at.
+point (verify's default for them), given with --at; a model without parameters
+(van der Pol, Mathieu) needs none.
 
 Each check compares two independent routes: Python's document with the CLI's
 (byte for byte), the sympy export's coefficients with the JSON's exact strings
@@ -32,8 +33,12 @@ ORDER = 3  # derive and export; verify runs at order 4, the order docs/models.md
 
 def _point(path):
     with open(path) as f:
-        declares_example = any(re.match(r"\s*example\b", line) for line in f)
-    return None if declares_example else PAPER_POINT
+        lines = f.read().splitlines()
+    declares_example = any(re.match(r"\s*example\b", line) for line in lines)
+    # The paper's models declare xi and lambda and no example; a model without
+    # parameters (van der Pol, Mathieu) is numeric as it stands.
+    paper = any(re.match(r"\s*parameter\s+xi\b", line) for line in lines)
+    return PAPER_POINT if paper and not declares_example else None
 
 
 # name -> the --at of its default point (None: the model's example point)
