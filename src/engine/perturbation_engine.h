@@ -539,11 +539,10 @@ private:
         for (std::size_t k : resonant_) harmonics += (harmonics.empty() ? "" : ", ") + std::to_string(k);
         const std::string count = std::to_string(rows) + " solvability condition" + (rows == 1 ? "" : "s") +
                                   " (harmonic" + (resonant_.size() == 1 ? " " : "s ") + harmonics + ") for " +
-                                  std::to_string(n) + " unknown" + (n == 1 ? "" : "s") + " at each order (" +
+                                  std::to_string(n) + " unknown" + (n == 1 ? "" : "s") + " (" +
                                   list(later_unknowns_) + ")";
         if (n > rows)
-            throw EngineError(m.source() + ": normalizations missing: " + count +
-                              ": fix the extra kernel components with 'normalize' statements");
+            throw EngineError(m.source() + ": normalizations missing: " + count + "; add 'normalize' statements");
         // Fewer unknowns than conditions is allowed: a symmetry can make some
         // conditions hold identically (the sin(tau) conditions of a
         // conservative oscillator); the conditions left over are checked at
@@ -618,9 +617,8 @@ private:
                 const auto rows = exact_rows_.find(j);
                 if (rows == exact_rows_.end())
                     throw EngineError(m.source() +
-                                      ": a resonant model's solvability conditions are decided exactly at the point, "
-                                      "and this point has an irrational constant (such as sqrt(2)): choose values "
-                                      "that make every constant rational");
+                                      ": a resonant model's solvability conditions are decided exactly, which a point "
+                                      "with an irrational constant (sqrt(2)) does not allow: choose rational values");
                 inverse = invert_solvability_rows(ring_, measure(j, unknowns), rows->second, unit_roundoff(ring_),
                                                   [](const Elem& x) { return magnitude(x); });
                 if (!inverse)
