@@ -542,7 +542,7 @@ private:
                                   std::to_string(n) + " unknown" + (n == 1 ? "" : "s") + " (" +
                                   list(later_unknowns_) + ")";
         if (n > rows)
-            throw EngineError(m.source() + ": normalizations missing: " + count + "; add 'normalize' statements");
+            throw EngineError(m.source() + ": normalizations missing: " + count + ": add 'normalize' statements");
         // Fewer unknowns than conditions is allowed: a symmetry can make some
         // conditions hold identically (the sin(tau) conditions of a
         // conservative oscillator); the conditions left over are checked at
