@@ -90,25 +90,14 @@ private:
         return e.map(rewrite);
     }
     ex exponential(const ex& argument) {
-        const ex c = expand(argument);
         ex product = 1;
-        for (std::size_t i = 0; i < (is_a<add>(c) ? c.nops() : 1); ++i) {
-            const ex term = is_a<add>(c) ? c.op(i) : c;
-            numeric q = 1;
-            ex monomial = term;
-            if (is_a<numeric>(term)) {
-                q = ex_to<numeric>(term), monomial = 1;
-            } else if (is_a<mul>(term) && is_a<numeric>(term.op(term.nops() - 1))) {
-                q = ex_to<numeric>(term.op(term.nops() - 1));
-                monomial = term / q;
-            }
-            if (q.is_zero()) continue;
+        for (const auto& [q, monomial] : exponent_terms(argument)) {
             if (const ex* b = log_argument(monomial)) {  // exp(q log b) = b^q, b > 0
                 product *= pow(*b, q);
                 continue;
             }
             if (!q.is_integer())
-                throw IrrationalConstant("the constant exp(" + canonical_string(term) +
+                throw IrrationalConstant("the constant exp(" + canonical_string(q * monomial) +
                                          ") is not a rational function of the parameters and exp(" +
                                          canonical_string(monomial) + ")");
             product *= pow(generator("exp", monomial), q);
@@ -140,6 +129,28 @@ private:
     std::map<ex, ex, ex_is_less> exp_of_, log_of_, log_argument_;
     exmap back_;
 };
+
+}  // namespace
+
+std::vector<std::pair<numeric, ex>> exponent_terms(const ex& argument) {
+    const ex c = expand(argument);
+    std::vector<std::pair<numeric, ex>> terms;
+    for (std::size_t i = 0; i < (is_a<add>(c) ? c.nops() : 1); ++i) {
+        const ex term = is_a<add>(c) ? c.op(i) : c;
+        numeric q = 1;
+        ex monomial = term;
+        if (is_a<numeric>(term)) {
+            q = ex_to<numeric>(term), monomial = 1;
+        } else if (is_a<mul>(term) && is_a<numeric>(term.op(term.nops() - 1))) {
+            q = ex_to<numeric>(term.op(term.nops() - 1));
+            monomial = term / q;
+        }
+        if (!q.is_zero()) terms.emplace_back(q, monomial);
+    }
+    return terms;
+}
+
+namespace {
 
 void trim(std::vector<unsigned>& den) {
     while (!den.empty() && den.back() == 0) den.pop_back();

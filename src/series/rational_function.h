@@ -19,6 +19,11 @@
 
 namespace bristlebot {
 
+// The argument of exp written as sum_i q_i m_i: q_i a nonzero rational, m_i
+// a monomial of the parameters or 1 (the exact rings' exp(c) = prod_i
+// exp(m_i)^(q_i), and the zero test's image of it).
+std::vector<std::pair<GiNaC::numeric, GiNaC::ex>> exponent_terms(const GiNaC::ex& argument);
+
 class RationalFunction {
 public:
     RationalFunction() = default;

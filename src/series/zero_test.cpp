@@ -1,6 +1,7 @@
 #include "series/zero_test.h"
 
 #include "model/canonical_print.h"
+#include "series/rational_function.h"
 
 #include <cln/integer.h>
 #include <cln/integer_io.h>
@@ -381,24 +382,9 @@ public:
     // identity exp(1/2)^2 = exp(1) is then not seen, which can only leave
     // a zero undecided, never make a nonzero zero.
     ex exponential(const ex& argument) {
-        const ex c = expand(argument);
         ex product = 1;
-        for (std::size_t i = 0; i < (is_a<add>(c) ? c.nops() : 1); ++i) {
-            const ex term = is_a<add>(c) ? c.op(i) : c;
-            numeric q = 1;
-            ex monomial = term;
-            if (is_a<numeric>(term)) {
-                q = ex_to<numeric>(term), monomial = 1;
-            } else if (is_a<mul>(term) && is_a<numeric>(term.op(term.nops() - 1))) {
-                q = ex_to<numeric>(term.op(term.nops() - 1));
-                monomial = term / q;
-            }
-            if (q.is_zero()) continue;
-            if (q.is_integer())
-                product *= pow(atom(exp(monomial)), q);
-            else
-                product *= atom(exp(term));
-        }
+        for (const auto& [q, monomial] : exponent_terms(argument))
+            product *= q.is_integer() ? pow(atom(exp(monomial)), q) : atom(exp(q * monomial));
         return product;
     }
 
