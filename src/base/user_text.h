@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace bristlebot {
 
@@ -110,17 +111,42 @@ inline std::string shortened(const std::string& text, std::size_t limit = 80) {
 
 // One message line of at most `limit` bytes: printable, every word (a run
 // without spaces: a path, a number, an option value) longer than 100 bytes
-// shortened, then the whole line if it is still too long.
+// shortened. A line still too long gives up bytes from its longest words
+// first, down to 32 bytes each: those are the user's own text (a deep
+// path, a long value), which the user already has, while the message's
+// words after them say what is wrong. Only then is the line itself cut.
 inline std::string message_line(const std::string& text, std::size_t limit = 280) {
     const std::string p = printable(text);
-    std::string out;
-    for (std::size_t i = 0; i < p.size();) {
+    std::vector<std::string> words;
+    for (std::size_t i = 0; i <= p.size();) {
         const std::size_t end = p.find(' ', i);
         const std::size_t stop = end == std::string::npos ? p.size() : end;
         const std::string word = p.substr(i, stop - i);
-        out += word.size() > 100 ? shortened(word, 100) : word;
-        if (stop < p.size()) out += ' ';
+        words.push_back(word.size() > 100 ? shortened(word, 100) : word);
         i = stop + 1;
+    }
+    const auto line_size = [&] {
+        std::size_t n = words.size() - 1;  // the spaces
+        for (const std::string& w : words) n += w.size();
+        return n;
+    };
+    constexpr std::size_t shortest_word = 32;
+    for (std::size_t size = line_size(); size > limit;) {
+        std::size_t longest = 0;
+        for (std::size_t k = 1; k < words.size(); ++k)
+            if (words[k].size() > words[longest].size()) longest = k;  // the first of equals: deterministic
+        if (words[longest].size() <= shortest_word) break;
+        const std::size_t excess = size - limit;
+        const std::size_t target = words[longest].size() > shortest_word + excess ? words[longest].size() - excess : shortest_word;
+        const std::size_t before = words[longest].size();
+        words[longest] = shortened(words[longest], target);
+        if (words[longest].size() >= before) break;  // no progress (cannot happen: target >= 8)
+        size = line_size();
+    }
+    std::string out;
+    for (std::size_t k = 0; k < words.size(); ++k) {
+        if (k) out += ' ';
+        out += words[k];
     }
     return out.size() > limit ? shortened(out, limit) : out;
 }

@@ -25,6 +25,15 @@ expect_error "unknown route" "route" derive --order 2 --route sideways
 expect_error "route and model" "either --route or --model" derive --order 2 --route forced --model bristlebot
 expect_error "unwritable output" "cannot write" derive --order 1 --json /nonexistent-dir/x.json
 
+# A long path gives up its middle, not the message: with a model 105 bytes
+# deep, the unknown-statement message (about 200 bytes after the path) keeps
+# its end, and the whole line stays within the 280 bytes of message_line.
+deep="$work/$(printf 'deep_directory_%02d/' 1 2 3 4 5)"
+mkdir -p "$deep" && printf 'model m\nfrobnicate the widget\n' >"$deep/m.model"
+expect_error "long path: the message's end survives" "unknown statement 'frobnicate' (statements: model, .*, reversal, errata, example)\$" derive --model "$deep/m.model" --order 2
+if [ "$(head -1 "$work/err" | wc -c)" -le 300 ] && grep -q '\.\.\.' "$work/err"; then pass "long path: the line is shortened in the path"; else fail "long path: $(wc -c <"$work/err") bytes: $(cat "$work/err")"; fi
+rm -rf "$work/deep_directory_01"
+
 expect_error "export without a format" "needs --latex FILE or --cpp DIR" export --order 2
 expect_error "export to a missing directory" "cannot write" export --order 2 --latex /nonexistent-dir/x.tex
 touch "$work/exists.tex"
