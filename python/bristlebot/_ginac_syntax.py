@@ -2,7 +2,8 @@
 
 sympy.sympify evaluates a sum of n terms as n - 1 binary additions, each of
 which re-flattens and re-sorts the partial sum: quadratic in n, 14.6 s for the
-symbolic order-4 bristle-bot (docs/python.md). This reader builds every sum
+symbolic order-4 bristle-bot (docs/python.md), and its left-to-right
+products ask costly questions (see product()). This reader builds every sum
 from its whole list of terms at once (sympy.Add(*terms)), which gives the same
 canonical expression: sympy's flattening sorts the terms, so the result does not
 depend on how they were grouped. Products, which have few factors, are formed
@@ -64,14 +65,30 @@ def parse(text, names):
         return terms[0] if len(terms) == 1 else sympy.Add(*terms)
 
     def product():
-        # Left to right, as Python evaluates a * b / c: a product has few factors, and
-        # sympy distributes a number over a sum only in a two-factor product, so
-        # Mul(*factors) could differ in form from what sympify gives.
+        # The value of a * b / c evaluated left to right, as sympify does: sympy
+        # distributes a number over a sum only in a two-factor product, so
+        # Mul(*factors) could differ in form. Each step is the two-factor
+        # product Mul(result, f) (x / f is Mul(x, Pow(f, -1)) in sympy), formed
+        # without its cost where no number takes part: then Mul.flatten's
+        # two-factor case does nothing but ask whether the first factor is
+        # zero, which for a fresh product or sum walks every term (most of the
+        # 12.5 s that sympify took on the symbolic order-4 bristle-bot), and its
+        # general case unpacks a product operand, so Mul(*result.args, f) is the
+        # same expression, and Mul(f, result) the same with the cheap question.
         result = unary()
         while peek()[1] in ("*", "/"):
             op = take()[1]
             f = unary()
-            result = result * f if op == "*" else result / f
+            if op == "/":
+                f = sympy.Pow(f, -1)
+            if result.is_Rational or f.is_Rational:
+                result = result * f
+            elif result.is_Mul:
+                result = sympy.Mul(*result.args, f)
+            elif f.is_Mul:
+                result = sympy.Mul(result, *f.args)
+            else:
+                result = sympy.Mul(f, result)
         return result
 
     def unary():
