@@ -89,44 +89,18 @@ public:
         const std::size_t full = a.c_.size() + b.c_.size() - 1;
         const std::size_t d = limit < full ? limit + 1 : full;
         if (c_.size() < d) c_.resize(d, Ring::zero());
+        const Lattice la = lattice_of(a), lb = lattice_of(b);
+        if (la.count == 0 || lb.count == 0) return;
+        const std::size_t top = d - 1;  // the highest harmonic formed
+        const std::size_t s = la.count > 1 ? la.step : lb.step;
+        if (la.filled && lb.filled && (la.count == 1 || lb.count == 1 || la.step == lb.step)) {
+            add_lattice_product(a.c_.data(), la.first, la.count, b.c_.data(), lb.first, lb.count, s, top);
+            return;
+        }
         thread_local std::vector<std::size_t> ia, ib;
         nonzero(a, ia);
         nonzero(b, ib);
-        if (ia.empty() || ib.empty()) return;
-        const std::size_t nb = ib.size();
-        Elem* c = c_.data();
-        const Elem* y = b.c_.data();
-        for (const std::size_t p : ia) {
-            const Elem& x = a.c_[p];
-            std::size_t v = 0;
-            if (ib[0] == 0) {  // q = 0 has no mirror image
-                if (p <= limit) Ring::add_mul(c[p], x, y[0]);
-                ++v;
-            }
-            if (p == 0) {
-                for (; v < nb && ib[v] <= limit; ++v) Ring::add_mul(c[ib[v]], x, y[ib[v]]);
-                continue;
-            }
-            for (; v < nb && ib[v] < p; ++v) {
-                const std::size_t q = ib[v];
-                if (p + q <= limit)
-                    Ring::add_mul_mirror(c[p + q], c[p - q], x, y[q], true);
-                else if (p - q <= limit)
-                    Ring::add_mul(c[p - q], x, Ring::conj(y[q]));
-            }
-            if (v < nb && ib[v] == p) {
-                if (2 * p <= limit) Ring::add_mul(c[2 * p], x, y[p]);
-                Ring::accumulate(c[0], Ring::real_part_times2(Ring::conj(x) * y[p]));
-                ++v;
-            }
-            for (; v < nb && ib[v] - p <= limit; ++v) {
-                const std::size_t q = ib[v];
-                if (p + q <= limit)
-                    Ring::add_mul_mirror(c[p + q], c[q - p], x, y[q], false);
-                else
-                    Ring::add_mul(c[q - p], Ring::conj(x), y[q]);
-            }
-        }
+        add_sparse_product(a.c_.data(), ia, b.c_.data(), ib, top);
     }
 
     // Only the harmonics up to `limit`.
@@ -147,6 +121,116 @@ private:
                                 " stored harmonics");
         return k;
     }
+    // The nonzero harmonics of a: `count` of them from `first` on; `filled`
+    // if they are exactly first + step i, i < count (every other harmonic
+    // for a parity-symmetric model). A product of two such factors with one
+    // step visits the same pairs (p, q) as the index lists, in the same
+    // order, without the lists (add_lattice_product): the results are identical.
+    struct Lattice {
+        std::size_t first = 0, step = 1, count = 0;
+        bool filled = true;
+    };
+    static Lattice lattice_of(const TrigPoly& a) {
+        Lattice l;
+        std::size_t last = 0;
+        for (std::size_t k = 0; k < a.c_.size(); ++k) {
+            if (Ring::is_zero(a.c_[k])) continue;
+            if (l.count == 0)
+                l.first = k;
+            else if (l.count == 1)
+                l.step = k - last;
+            else if (k - last != l.step)
+                l.filled = false;
+            last = k;
+            ++l.count;
+        }
+        return l;
+    }
+
+    // The Cauchy product over the nonzero harmonics x[ia[u]], y[ib[v]] up to
+    // harmonic `top`: see add_product.
+    void add_sparse_product(const Elem* x, const std::vector<std::size_t>& ia, const Elem* y,
+                            const std::vector<std::size_t>& ib, std::size_t top) {
+        const std::size_t nb = ib.size();
+        Elem* c = c_.data();
+        for (const std::size_t p : ia) {
+            const Elem& xp = x[p];
+            std::size_t v = 0;
+            if (ib[0] == 0) {  // q = 0 has no mirror image
+                if (p <= top) Ring::add_mul(c[p], xp, y[0]);
+                ++v;
+            }
+            if (p == 0) {
+                for (; v < nb && ib[v] <= top; ++v) Ring::add_mul(c[ib[v]], xp, y[ib[v]]);
+                continue;
+            }
+            for (; v < nb && ib[v] < p; ++v) {
+                const std::size_t q = ib[v];
+                if (p + q <= top)
+                    Ring::add_mul_mirror(c[p + q], c[p - q], xp, y[q], true);
+                else if (p - q <= top)
+                    Ring::add_mul(c[p - q], xp, Ring::conj(y[q]));
+            }
+            if (v < nb && ib[v] == p) {
+                if (2 * p <= top) Ring::add_mul(c[2 * p], xp, y[p]);
+                Ring::accumulate(c[0], Ring::real_part_times2(Ring::conj(xp) * y[p]));
+                ++v;
+            }
+            for (; v < nb && ib[v] - p <= top; ++v) {
+                const std::size_t q = ib[v];
+                if (p + q <= top)
+                    Ring::add_mul_mirror(c[p + q], c[q - p], xp, y[q], false);
+                else
+                    Ring::add_mul(c[q - p], Ring::conj(xp), y[q]);
+            }
+        }
+    }
+
+    // The same product when the harmonics are p = p0 + s u (u < na) and
+    // q = q0 + s v (v < nb), all nonzero: the loop bounds of each run of q
+    // (q < p, q = p, q > p; with and without the harmonic p + q) are
+    // computed once per p instead of tested per term.
+    void add_lattice_product(const Elem* x, std::size_t p0, std::size_t na, const Elem* y, std::size_t q0,
+                             std::size_t nb, std::size_t s, std::size_t top) {
+        Elem* c = c_.data();
+        const std::size_t q_last = q0 + s * (nb - 1);
+        // The first q of the lattice >= lo (q_last + s if none).
+        auto first_at_least = [&](std::size_t lo) {
+            if (lo <= q0) return q0;
+            if (lo > q_last) return q_last + s;
+            return q0 + (lo - q0 + s - 1) / s * s;
+        };
+        for (std::size_t u = 0; u < na; ++u) {
+            const std::size_t p = p0 + s * u;
+            const Elem& xp = x[p];
+            std::size_t q = q0;
+            if (q == 0) {  // q = 0 has no mirror image
+                if (p <= top) Ring::add_mul(c[p], xp, y[0]);
+                q += s;
+            }
+            if (p == 0) {
+                for (; q <= q_last && q <= top; q += s) Ring::add_mul(c[q], xp, y[q]);
+                continue;
+            }
+            // q < p: the pair on p + q and p - q while p + q <= top, then p - q alone.
+            const std::size_t below = std::min(first_at_least(p), q_last + s);  // first q >= p
+            const std::size_t both_end = std::min(below, top >= p ? first_at_least(top - p + 1) : q0);
+            for (; q < both_end; q += s) Ring::add_mul_mirror(c[p + q], c[p - q], xp, y[q], true);
+            for (q = std::max(q, p > top ? first_at_least(p - top) : q0); q < below; q += s)
+                Ring::add_mul(c[p - q], xp, Ring::conj(y[q]));
+            q = below;
+            if (q == p && q <= q_last) {
+                if (2 * p <= top) Ring::add_mul(c[2 * p], xp, y[p]);
+                Ring::accumulate(c[0], Ring::real_part_times2(Ring::conj(xp) * y[p]));
+                q += s;
+            }
+            // q > p: the pair while p + q <= top, then q - p alone while q - p <= top.
+            const std::size_t pair_end = top >= p ? std::max(q, first_at_least(top - p + 1)) : q;
+            for (; q < pair_end && q <= q_last; q += s) Ring::add_mul_mirror(c[p + q], c[q - p], xp, y[q], false);
+            for (; q <= q_last && q - p <= top; q += s) Ring::add_mul(c[q - p], Ring::conj(xp), y[q]);
+        }
+    }
+
     static void nonzero(const TrigPoly& a, std::vector<std::size_t>& index) {
         index.clear();
         for (std::size_t k = 0; k < a.c_.size(); ++k)

@@ -35,3 +35,12 @@ foreach(case gallery_symbolic partly_numeric json_document)
   bristlebot_doctest_case(rings.coefficient_text_${case} test_coefficient_text ${case})
   bristlebot_timeout(600 rings.coefficient_text_${case})
 endforeach()
+
+# Issue 25: the Cauchy product kernels of TrigPoly (index lists, lattices)
+# against the naive loop of their specification, bit for bit, and exactly
+# against the convolution.
+add_executable(test_trig_poly test_trig_poly.cpp)
+target_link_libraries(test_trig_poly PRIVATE bristlebot_series)
+foreach(case bit_identical_to_the_specification exact_convolution)
+  bristlebot_doctest_case(rings.trig_poly_${case} test_trig_poly ${case})
+endforeach()
