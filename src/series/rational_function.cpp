@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 namespace bristlebot {
 
@@ -224,7 +225,8 @@ const RationalFunction::Fraction& RationalFunction::combined() const {
     return parts_.empty() ? zero : parts_.front();
 }
 
-void RationalFunction::add_fraction(const Fraction& f) {
+template <class F>
+void RationalFunction::add_fraction(F&& f) {
     for (auto it = parts_.begin(); it != parts_.end(); ++it) {
         if (it->den != f.den) continue;  // both trimmed: equal denominators, equal vectors
         it->re += f.re;
@@ -232,7 +234,7 @@ void RationalFunction::add_fraction(const Fraction& f) {
         if (it->is_zero()) parts_.erase(it);
         return;
     }
-    parts_.push_back(f);
+    parts_.push_back(std::forward<F>(f));  // a copy, or the numerators taken over from a temporary
 }
 
 RationalFunction& RationalFunction::operator+=(const RationalFunction& o) {
@@ -243,6 +245,18 @@ RationalFunction& RationalFunction::operator+=(const RationalFunction& o) {
     } else {
         for (const Fraction& f : o.parts_) add_fraction(f);
     }
+    return *this;
+}
+
+RationalFunction& RationalFunction::operator+=(RationalFunction&& o) {
+    if (this == &o) return *this += static_cast<const RationalFunction&>(o);
+    if (!basis_) basis_ = o.basis_;
+    if (parts_.empty()) {
+        parts_ = std::move(o.parts_);
+    } else {
+        for (Fraction& f : o.parts_) add_fraction(std::move(f));
+    }
+    o.parts_.clear();
     return *this;
 }
 

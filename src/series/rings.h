@@ -26,6 +26,7 @@
 
 #include <complex>
 #include <memory>
+#include <utility>
 
 namespace bristlebot {
 
@@ -44,6 +45,7 @@ void add_to(E& acc, const E& v) {
 }
 // In place: a sum of RationalFunctions keeps its fractions apart until used.
 inline void add_to(RationalFunction& acc, const RationalFunction& v) { acc += v; }
+inline void add_to(RationalFunction& acc, RationalFunction&& v) { acc += std::move(v); }
 // In place: no copy of the running total.
 inline void add_to(TruncatedSeries& acc, const TruncatedSeries& v) { acc += v; }
 inline void add_to(ScaledGaussian& acc, const ScaledGaussian& v) { acc += v; }
@@ -62,8 +64,8 @@ struct ExactElementOps {
     static void add_mul(Elem& acc, const Elem& x, const Elem& y) { detail::add_to(acc, x * y); }
     static void add_mul_mirror(Elem& sum, Elem& mirror, const Elem& x, const Elem& y, bool conj_second) {
         auto [product, mirrored] = Elem::product_and_mirror(x, y, conj_second);
-        detail::add_to(sum, product);
-        detail::add_to(mirror, mirrored);
+        detail::add_to(sum, std::move(product));
+        detail::add_to(mirror, std::move(mirrored));
     }
 };
 

@@ -35,3 +35,11 @@ foreach(case gallery_symbolic partly_numeric json_document)
   bristlebot_doctest_case(rings.coefficient_text_${case} test_coefficient_text ${case})
   bristlebot_timeout(600 rings.coefficient_text_${case})
 endforeach()
+
+# Issue 25, session 9: sums of fractions over different denominators (the
+# zero decisions, moves, parts and products).
+add_executable(test_rational_function test_rational_function.cpp)
+target_link_libraries(test_rational_function PRIVATE bristlebot_series)
+foreach(case sums_across_denominators fraction_by_fraction)
+  bristlebot_doctest_case(rings.rational_function_${case} test_rational_function ${case})
+endforeach()
