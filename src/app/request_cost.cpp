@@ -25,6 +25,8 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
             break;
         case RingKind::Symbolic:
         case RingKind::Automatic:  // all parameters free: 0.73-0.80 s at K = 6, 18-27 s at K = 8 (issue 25), x6 per order
+            // (session 9, user time, --no-reversal: 0.43 s at K = 6, 2.5 s at K = 7, 16 s at K = 8; with the
+            // reversal and the JSON ~1 s at K = 6: the estimate stays an upper figure)
             t = 0.8 * std::pow(6.0, K - 6);
             break;
     }

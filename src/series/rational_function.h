@@ -59,7 +59,7 @@ public:
     // present adds to that one's numerator; no lifting happens here.
     RationalFunction& operator+=(const RationalFunction& o);
     // The same, taking o's fractions over instead of copying them (a sum of
-    // products adds temporaries; measured: -0.3 % instructions at K = 6).
+    // products adds temporaries; measured: -0.8 % instructions at K = 6).
     RationalFunction& operator+=(RationalFunction&& o);
     friend RationalFunction operator+(const RationalFunction& a, const RationalFunction& b);
     friend RationalFunction operator-(const RationalFunction& a, const RationalFunction& b);
