@@ -44,3 +44,11 @@ target_link_libraries(test_trig_poly PRIVATE bristlebot_series)
 foreach(case bit_identical_to_the_specification exact_convolution)
   bristlebot_doctest_case(rings.trig_poly_${case} test_trig_poly ${case})
 endforeach()
+
+# Issue 25, session 9: sums of fractions over different denominators (the
+# zero decisions, moves, parts and products).
+add_executable(test_rational_function test_rational_function.cpp)
+target_link_libraries(test_rational_function PRIVATE bristlebot_series)
+foreach(case sums_across_denominators fraction_by_fraction)
+  bristlebot_doctest_case(rings.rational_function_${case} test_rational_function ${case})
+endforeach()
