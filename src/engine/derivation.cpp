@@ -418,20 +418,17 @@ void check_low_orders_exactly(const Model& m, const ParameterPoint& point, const
         for (const auto& [name, orders] : exact.series) {
             const auto it = floating.series.find(name);
             if (it == floating.series.end() || static_cast<std::size_t>(j) >= orders.size()) continue;
-            auto find = [&](const std::vector<HarmonicList>& o, int k, bool sine) -> ex {
-                if (static_cast<std::size_t>(j) >= o.size()) return 0;
-                for (const Harmonic& h : o[static_cast<std::size_t>(j)])
-                    if (h.k == k) return sine ? h.sin : h.cos;
-                return 0;
-            };
             std::set<int> ks;
             for (const Harmonic& h : orders[static_cast<std::size_t>(j)]) ks.insert(h.k);
             if (static_cast<std::size_t>(j) < it->second.size())
                 for (const Harmonic& h : it->second[static_cast<std::size_t>(j)]) ks.insert(h.k);
             for (int k : ks)
                 for (bool sine : {false, true}) {
-                    const std::complex<double> want = value(find(orders, k, sine));
-                    const std::complex<double> got = value(find(it->second, k, sine));
+                    const auto coefficient = [&](const Derivation& d) {
+                        return sine ? d.sin_coefficient(name, j, k) : d.cos_coefficient(name, j, k);
+                    };
+                    const std::complex<double> want = value(coefficient(exact));
+                    const std::complex<double> got = value(coefficient(floating));
                     scale = std::max(scale, std::abs(want));
                     const double difference = std::abs(got - want);
                     if (!(difference <= worst.difference))
