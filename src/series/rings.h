@@ -105,7 +105,9 @@ public:
     Elem constant(const GiNaC::ex& e) const;
     Elem rational(long p, long q) const { return Elem::from_number(cln::cl_RA(p) / cln::cl_RA(q), *basis_); }
     static GiNaC::ex to_ex(const Elem& x) { return GiNaC::numeric(x.to_number()); }
-    static Elem reduce(const Elem& x) { return x; }
+    // As SymbolicRing::reduce: each solved coefficient is cancelled against
+    // the basis factors once, before later orders multiply it many times.
+    static Elem reduce(const Elem& x) { return x.reduced(); }
     static constexpr bool exact = true;
     const GiNaC::exmap& values() const { return values_; }
 

@@ -35,6 +35,29 @@ cln::cl_N ScaledGaussian::to_number() const {
     return cln::complex(to_cl_I(re_) / d, to_cl_I(im_) / d);
 }
 
+ScaledGaussian ScaledGaussian::reduced() const {
+    if (den_.empty() || is_zero()) return *this;
+    ScaledGaussian r = *this;
+    fmpz_t g, h;
+    fmpz_init(g);
+    fmpz_init_set_ui(h, 1);  // the product of the cancelled factors
+    fmpz_gcd(g, re_, im_);
+    for (std::size_t i = 0; i < r.den_.size(); ++i)
+        while (r.den_[i] > 0 && fmpz_divisible(g, basis_->power(i, 1))) {
+            fmpz_divexact(g, g, basis_->power(i, 1));
+            fmpz_mul(h, h, basis_->power(i, 1));
+            --r.den_[i];
+        }
+    if (!fmpz_is_one(h)) {
+        fmpz_divexact(r.re_, r.re_, h);
+        fmpz_divexact(r.im_, r.im_, h);
+    }
+    fmpz_clear(g);
+    fmpz_clear(h);
+    while (!r.den_.empty() && r.den_.back() == 0) r.den_.pop_back();
+    return r;
+}
+
 ScaledGaussian ScaledGaussian::conj() const {
     ScaledGaussian r = *this;
     fmpz_neg(r.im_, r.im_);

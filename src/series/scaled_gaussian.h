@@ -55,6 +55,11 @@ public:
     cln::cl_N to_number() const;
 
     bool is_zero() const { return fmpz_is_zero(re_) && fmpz_is_zero(im_); }
+    // The same value with the basis factors that divide both re and im
+    // cancelled from the denominator: a solved coefficient enters many later
+    // products, and at order 32 about a third of the bits of its numerator
+    // and denominator are such a common factor.
+    ScaledGaussian reduced() const;
     ScaledGaussian conj() const;
     ScaledGaussian real_part_times2() const;
     // times (i k)^m
