@@ -20,8 +20,9 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
         case RingKind::Float:  // 8 s at K = 100 with 50 digits, ~ K^3.4, about linear in the digits
             t = 8.0 * std::pow(K / 100, 3.4) * std::max(1.0, o.digits / 50.0);
             break;
-        case RingKind::Exact:  // 0.6 s at K = 32, ~ K^4 below and ~ K^7.2 above (90 s at K = 64)
-            t = 0.6 * std::pow(K / 32, K <= 32 ? 4.0 : 7.2);
+        case RingKind::Exact:  // 0.4 s at K = 32, ~ K^4 below and ~ K^7 above (5.5 s at K = 48; issue 25,
+                               // session 9: the heights of the values grow ~ j^2 bits)
+            t = 0.4 * std::pow(K / 32, K <= 32 ? 4.0 : 7.0);
             break;
         case RingKind::Symbolic:
         case RingKind::Automatic:  // all parameters free: 0.73-0.80 s at K = 6, 18-27 s at K = 8 (issue 25), x6 per order
@@ -29,9 +30,10 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
             break;
     }
     // The reversal at a numeric point: one means-only derivation in truncated
-    // Taylor series (docs/benchmarks.md): 1.2 s at K = 32 (issue 25: 1.8 s user for the
-    // whole run with the reversal and the JSON), ~ K^5.5 (measured K = 16..32).
-    if (o.reversal && ring == RingKind::Exact) t += 1.2 * std::pow(K / 32, 5.5);
+    // Taylor series (docs/benchmarks.md): 1.7 s at K = 32, 12 s at K = 40, 52 s at
+    // K = 48 (issue 25, session 9, user time of the Taylor run), ~ K^5.5 below
+    // K = 32 and ~ K^8.5 above (~600 s at K = 64, extrapolated).
+    if (o.reversal && ring == RingKind::Exact) t += 1.7 * std::pow(K / 32, K <= 32 ? 5.5 : 8.5);
     return t;
 }
 

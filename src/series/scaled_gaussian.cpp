@@ -26,13 +26,17 @@ ScaledGaussian ScaledGaussian::from_number(const cln::cl_N& z, IntegerBasis& bas
 cln::cl_N ScaledGaussian::to_number() const {
     fmpz_t q;
     fmpz_init(q);
-    if (basis_)
-        basis_->value(q, den_);
-    else
-        fmpz_one(q);
+    stored_denominator(q);
     const cln::cl_I d = to_cl_I(q);
     fmpz_clear(q);
     return cln::complex(to_cl_I(re_) / d, to_cl_I(im_) / d);
+}
+
+void ScaledGaussian::stored_denominator(fmpz_t out) const {
+    if (basis_)
+        basis_->value(out, den_);
+    else
+        fmpz_one(out);
 }
 
 ScaledGaussian ScaledGaussian::reduced() const {

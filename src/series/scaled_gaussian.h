@@ -60,6 +60,8 @@ public:
     // products, and at order 32 about a third of the bits of its numerator
     // and denominator are such a common factor.
     ScaledGaussian reduced() const;
+    // The stored denominator prod_i basis[i]^den[i] (not reduced).
+    void stored_denominator(fmpz_t out) const;
     ScaledGaussian conj() const;
     ScaledGaussian real_part_times2() const;
     // times (i k)^m

@@ -192,6 +192,17 @@ bool ratio(fmpz_t s, const std::vector<unsigned>& to, const std::vector<unsigned
     return any;
 }
 
+// a*b mod t^n by the schoolbook product. Measured (issue 25, session 9):
+// FLINT's default chooses Karatsuba for these short series of large
+// coefficients (lengths <= K/2 + 1 past the low orders, 2000-4000 bits at
+// K = 40), and builds terms the truncation then drops; the classical
+// truncated product forms only the n(n+1)/2 needed coefficient products:
+// point K = 40 with the reversal 11.0 -> 7.6 s user. (Kronecker
+// substitution and Schoenhage-Strassen measured 2-3x slower than the default.)
+void truncated_product(fmpz_poly_t r, const fmpz_poly_t a, const fmpz_poly_t b, long n) {
+    fmpz_poly_mullow_classical(r, a, b, n);
+}
+
 // Coefficient q of p times r^q.
 void rescale(fmpz_poly_t p, const fmpz_t r) {
     fmpz_t power;
@@ -331,10 +342,10 @@ TruncatedSeries operator*(const TruncatedSeries& a_in, const TruncatedSeries& b_
     const bool br = !fmpz_poly_is_zero(b->re_), bi = !fmpz_poly_is_zero(b->im_);
     fmpz_poly_t t;
     fmpz_poly_init(t);
-    if (ar && br) fmpz_poly_mullow(r.re_, a->re_, b->re_, n);
-    if (ai && bi) fmpz_poly_mullow(t, a->im_, b->im_, n), fmpz_poly_sub(r.re_, r.re_, t);
-    if (ar && bi) fmpz_poly_mullow(r.im_, a->re_, b->im_, n);
-    if (ai && br) fmpz_poly_mullow(t, a->im_, b->re_, n), fmpz_poly_add(r.im_, r.im_, t);
+    if (ar && br) truncated_product(r.re_, a->re_, b->re_, n);
+    if (ai && bi) truncated_product(t, a->im_, b->im_, n), fmpz_poly_sub(r.re_, r.re_, t);
+    if (ar && bi) truncated_product(r.im_, a->re_, b->im_, n);
+    if (ai && br) truncated_product(t, a->im_, b->re_, n), fmpz_poly_add(r.im_, r.im_, t);
     fmpz_poly_clear(t);
     if (r.is_zero()) return TruncatedSeries();
     return r;
@@ -353,10 +364,10 @@ std::pair<TruncatedSeries, TruncatedSeries> TruncatedSeries::product_and_mirror(
     fmpz_poly_init(ac), fmpz_poly_init(bd), fmpz_poly_init(ad), fmpz_poly_init(bc);
     const bool xr = !fmpz_poly_is_zero(x->re_), xi = !fmpz_poly_is_zero(x->im_);
     const bool yr = !fmpz_poly_is_zero(y->re_), yi = !fmpz_poly_is_zero(y->im_);
-    if (xr && yr) fmpz_poly_mullow(ac, x->re_, y->re_, n);
-    if (xi && yi) fmpz_poly_mullow(bd, x->im_, y->im_, n);
-    if (xr && yi) fmpz_poly_mullow(ad, x->re_, y->im_, n);
-    if (xi && yr) fmpz_poly_mullow(bc, x->im_, y->re_, n);
+    if (xr && yr) truncated_product(ac, x->re_, y->re_, n);
+    if (xi && yi) truncated_product(bd, x->im_, y->im_, n);
+    if (xr && yi) truncated_product(ad, x->re_, y->im_, n);
+    if (xi && yr) truncated_product(bc, x->im_, y->re_, n);
     // product (ac - bd) + i(ad + bc); mirror (ac + bd) + i(bc - ad) or (ac + bd) + i(ad - bc)
     fmpz_poly_sub(r.re_, ac, bd);
     fmpz_poly_add(r.im_, ad, bc);

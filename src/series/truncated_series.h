@@ -21,7 +21,8 @@
 // A product is known to the smaller precision of its factors and of the
 // precision in force (SeriesPrecision::current), a sum to the smaller of
 // its terms; so the precision set for the order being solved bounds every
-// product of that order (FLINT's truncated products, fmpz_poly_mullow).
+// product of that order (FLINT's classical truncated products, fmpz_poly_mullow_classical:
+// at these lengths and sizes faster than its Karatsuba, see truncated_series.cpp).
 #pragma once
 
 #include "series/integer_basis.h"

@@ -35,3 +35,9 @@ foreach(case gallery_symbolic partly_numeric json_document)
   bristlebot_doctest_case(rings.coefficient_text_${case} test_coefficient_text ${case})
   bristlebot_timeout(600 rings.coefficient_text_${case})
 endforeach()
+
+# ScaledGaussian::reduced, the cancellation of each solved coefficient in the
+# exact ring at a rational point (ExactRing::reduce).
+add_executable(test_scaled_gaussian test_scaled_gaussian.cpp)
+target_link_libraries(test_scaled_gaussian PRIVATE bristlebot_series)
+bristlebot_doctest_case(rings.scaled_gaussian_reduced test_scaled_gaussian reduced)
