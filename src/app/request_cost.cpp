@@ -30,10 +30,10 @@ double estimated_derive_seconds(const DerivationOptions& o, bool numeric_point) 
             break;
     }
     // The reversal at a numeric point: one means-only derivation in truncated
-    // Taylor series (docs/benchmarks.md): 1.7 s at K = 32, 12 s at K = 40, 52 s at
+    // Taylor series (docs/benchmarks.md): 1.0 s at K = 32, 6 s at K = 40, 36 s at
     // K = 48 (issue 25, session 9, user time of the Taylor run), ~ K^5.5 below
-    // K = 32 and ~ K^8.5 above (~600 s at K = 64, extrapolated).
-    if (o.reversal && ring == RingKind::Exact) t += 1.7 * std::pow(K / 32, K <= 32 ? 5.5 : 8.5);
+    // K = 32 and ~ K^9 above (~500 s at K = 64, extrapolated).
+    if (o.reversal && ring == RingKind::Exact) t += 1.0 * std::pow(K / 32, K <= 32 ? 5.5 : 9.0);
     return t;
 }
 
