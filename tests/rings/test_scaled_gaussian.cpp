@@ -35,7 +35,8 @@ TEST_CASE("reduced") {
     const ScaledGaussian a = ScaledGaussian::from_number(gaussian(7, 10, 0, 1), basis);
     const ScaledGaussian b = ScaledGaussian::from_number(gaussian(10, 3, 0, 1), basis);
     const ScaledGaussian product = a * b;
-    check(stored_denominator(product) == 30, "(7/10)(10/3) before reduction", std::to_string(stored_denominator(product)));
+    check(stored_denominator(product) == 30, "(7/10)(10/3) before reduction",
+          std::to_string(stored_denominator(product)));
     const ScaledGaussian r = product.reduced();
     check(stored_denominator(r) == 3, "(7/10)(10/3) reduced: 7/3 over 3", std::to_string(stored_denominator(r)));
     check(r.to_number() == gaussian(7, 3, 0, 1), "(7/10)(10/3) = 7/3", "");
