@@ -52,3 +52,9 @@ target_link_libraries(test_rational_function PRIVATE bristlebot_series)
 foreach(case sums_across_denominators fraction_by_fraction)
   bristlebot_doctest_case(rings.rational_function_${case} test_rational_function ${case})
 endforeach()
+
+# ScaledGaussian::reduced, the cancellation of each solved coefficient in the
+# exact ring at a rational point (ExactRing::reduce).
+add_executable(test_scaled_gaussian test_scaled_gaussian.cpp)
+target_link_libraries(test_scaled_gaussian PRIVATE bristlebot_series)
+bristlebot_doctest_case(rings.scaled_gaussian_reduced test_scaled_gaussian reduced)
