@@ -16,10 +16,11 @@
 // Eigen 3.4's triangular kernels trip a GCC 12 -Wmaybe-uninitialized false positive.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #pragma GCC diagnostic pop
 
-#include "numerics/integrate.h"
+#include "numerics/integration_budget.h"
+#include "numerics/numeric_failure.h"
 
 namespace bristlebot {
 

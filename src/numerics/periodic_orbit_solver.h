@@ -11,6 +11,14 @@
 #include <limits>
 #include <sstream>
 
+// Eigen 3.4's triangular kernels trip a GCC 12 -Wmaybe-uninitialized false positive.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <Eigen/LU>
+#pragma GCC diagnostic pop
+
+#include "numerics/integrate.h"
+#include "numerics/orbit_linear_algebra.h"
 #include "numerics/variational.h"
 
 namespace bristlebot {
@@ -200,8 +208,7 @@ PeriodicOrbit<System::dim> find_periodic_orbit(const System& sys, const typename
         out.mean[i] = periodic_mean(comp);
     }
     out.monodromy = Phi;
-    out.floquet_multipliers =
-        Eigen::EigenSolver<typename periodic_orbit_detail::Shooter<System>::Mat>(Phi, false).eigenvalues();
+    out.floquet_multipliers = eigenvalues(Phi);
     out.accepted_steps = shooter.budget().accepted() + sample_budget.accepted();
     return out;
 }

@@ -10,6 +10,8 @@
 #include <limits>
 #include <sstream>
 
+#include "numerics/integrate.h"
+#include "numerics/orbit_linear_algebra.h"
 #include "numerics/variational.h"
 
 namespace bristlebot {
@@ -138,16 +140,15 @@ ResonantOrbit find_resonant_orbit(const System& sys, std::size_t constants,
     const double target = 1e-2 * opt.residual_tol;
     int rank = 0;
     for (int k = 0; k < opt.max_newton_iterations && e.residual > target; ++k) {
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(e.J);
-        // Relative to the largest pivot: a column that the conditions do not
-        // reach (an undetermined constant) or a missing phase condition.
-        qr.setThreshold(1e-10);
-        rank = int(qr.rank());
+        // The rank is relative to the largest pivot: a column that the conditions
+        // do not reach (an undetermined constant) or a missing phase condition.
+        const LeastSquaresStep newton_step = least_squares_step(e.J, -e.G);
+        rank = newton_step.rank;
         if (std::size_t(rank) < N)
             shooter.give_up("the conditions do not determine the unknowns: Jacobian rank " + std::to_string(rank) +
                                 " < " + std::to_string(N),
                             e.residual, out.newton_iterations);
-        const Eigen::VectorXd delta = qr.solve(-e.G);
+        const Eigen::VectorXd& delta = newton_step.solution;
         if (!delta.allFinite()) break;
         bool improved = false;
         double step = 1.0;
@@ -171,15 +172,11 @@ ResonantOrbit find_resonant_orbit(const System& sys, std::size_t constants,
         shooter.give_up(out.newton_iterations >= opt.max_newton_iterations ? "Newton iteration limit"
                                                                             : "Newton made no progress",
                         e.residual, out.newton_iterations);
-    {
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(e.J);
-        qr.setThreshold(1e-10);
-        out.rank = int(qr.rank());
-        if (std::size_t(out.rank) < N)
-            shooter.give_up("the solution is not isolated: Jacobian rank " + std::to_string(out.rank) + " < " +
-                                std::to_string(N),
-                            e.residual, out.newton_iterations);
-    }
+    out.rank = numerical_rank(e.J);
+    if (std::size_t(out.rank) < N)
+        shooter.give_up("the solution is not isolated: Jacobian rank " + std::to_string(out.rank) + " < " +
+                            std::to_string(N),
+                        e.residual, out.newton_iterations);
     const std::size_t n = shooter.state_dim();
     out.u.assign(u.begin(), u.end());
     out.residual = e.residual;
@@ -187,7 +184,7 @@ ResonantOrbit find_resonant_orbit(const System& sys, std::size_t constants,
     out.fourier = std::move(e.fourier);
     for (std::size_t k = 0; k < opt.samples; ++k) out.t.push_back(kTwoPi * double(k) / double(opt.samples));
     out.monodromy = e.Phi.topLeftCorner(Eigen::Index(n), Eigen::Index(n));
-    const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(out.monodromy, false).eigenvalues();
+    const Eigen::VectorXcd mu = eigenvalues(out.monodromy);
     for (Eigen::Index i = 0; i < mu.size(); ++i) out.floquet_multipliers.push_back(mu(i));
     return out;
 }

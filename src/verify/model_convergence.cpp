@@ -6,6 +6,13 @@
 #include "numerics/compiled_system.h"
 #include "verify/model_system.h"
 
+// The determinant of a monodromy (Eigen's LU); Eigen 3.4's triangular kernels
+// trip a GCC 12 -Wmaybe-uninitialized false positive.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <Eigen/LU>
+#pragma GCC diagnostic pop
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/bristlebot/ode_systems.h"  // the hand-written systems; numerics/periodic_orbit.h
+#include "numerics/integrate.h"  // flow
 #include "paper_formulas.h"
 
 using namespace bristlebot;

@@ -33,6 +33,11 @@
 
 #include "numerics/resonant_orbit_solver.h"
 
+// hill_a1's reference eigenvalue; Eigen 3.4's kernels trip a GCC 12 -Wmaybe-uninitialized false positive.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <Eigen/Eigenvalues>
+#pragma GCC diagnostic pop
 #include <cmath>
 #include <string>
 #include <vector>
