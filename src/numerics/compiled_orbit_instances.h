@@ -6,6 +6,8 @@
 // N (compiled_orbit_dim1.cpp .. compiled_orbit_dim6.cpp) instead of all six in
 // one: that single unit took 3-4 CPU-minutes at -O3, the longest step of a
 // cold build; split, a 2-core build compiles them side by side.
+// Their dense linear algebra (eigenvalues, QR) is compiled once, in
+// orbit_linear_algebra.cpp, not in each of them.
 // Include only from those files, after defining nothing else.
 #pragma once
 
