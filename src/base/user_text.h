@@ -138,9 +138,7 @@ inline std::string message_line(const std::string& text, std::size_t limit = 280
         if (words[longest].size() <= shortest_word) break;
         const std::size_t excess = size - limit;
         const std::size_t target = words[longest].size() > shortest_word + excess ? words[longest].size() - excess : shortest_word;
-        const std::size_t before = words[longest].size();
-        words[longest] = shortened(words[longest], target);
-        if (words[longest].size() >= before) break;  // no progress (cannot happen: target >= 8)
+        words[longest] = shortened(words[longest], target);  // target < its size: each pass shortens
         size = line_size();
     }
     std::string out;

@@ -63,6 +63,16 @@ const fmpz* IntegerBasis::power(std::size_t i, unsigned e) {
     return list[e];
 }
 
+void IntegerBasis::cancel(fmpz_t common, std::vector<unsigned>& e, fmpz_t removed) {
+    fmpz_one(removed);
+    for (std::size_t i = 0; i < e.size(); ++i)
+        while (e[i] > 0 && fmpz_divisible(common, power(i, 1))) {
+            fmpz_divexact(common, common, power(i, 1));
+            fmpz_mul(removed, removed, power(i, 1));
+            --e[i];
+        }
+}
+
 void IntegerBasis::value(fmpz_t out, const std::vector<unsigned>& e) {
     fmpz_one(out);
     for (std::size_t i = 0; i < e.size(); ++i)

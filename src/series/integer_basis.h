@@ -29,6 +29,11 @@ public:
     const fmpz* power(std::size_t i, unsigned e);
     // prod_i b_i^e[i]
     void value(fmpz_t out, const std::vector<unsigned>& e);
+    // A value n / prod_i b_i^e[i] whose numerator's parts are all multiples of
+    // `common` is cancelled: each e[i] > 0 is lowered while b_i divides
+    // `common` (which is divided by it); `removed` = the product taken out,
+    // by which the caller divides the numerator.
+    void cancel(fmpz_t common, std::vector<unsigned>& e, fmpz_t removed);
 
 private:
     std::size_t index_of(const fmpz_t f);

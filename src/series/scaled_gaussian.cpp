@@ -44,14 +44,9 @@ ScaledGaussian ScaledGaussian::reduced() const {
     ScaledGaussian r = *this;
     fmpz_t g, h;
     fmpz_init(g);
-    fmpz_init_set_ui(h, 1);  // the product of the cancelled factors
+    fmpz_init(h);
     fmpz_gcd(g, re_, im_);
-    for (std::size_t i = 0; i < r.den_.size(); ++i)
-        while (r.den_[i] > 0 && fmpz_divisible(g, basis_->power(i, 1))) {
-            fmpz_divexact(g, g, basis_->power(i, 1));
-            fmpz_mul(h, h, basis_->power(i, 1));
-            --r.den_[i];
-        }
+    basis_->cancel(g, r.den_, h);  // h: the product of the cancelled factors
     if (!fmpz_is_one(h)) {
         fmpz_divexact(r.re_, r.re_, h);
         fmpz_divexact(r.im_, r.im_, h);

@@ -116,13 +116,7 @@ TruncatedSeries TruncatedSeries::reduced() const {
     fmpz_poly_content(g, r.re_);
     fmpz_poly_content(h, r.im_);
     fmpz_gcd(g, g, h);
-    fmpz_one(h);  // the product of the cancelled factors
-    for (std::size_t i = 0; i < r.den_.size(); ++i)
-        while (r.den_[i] > 0 && fmpz_divisible(g, precision_->power(i, 1))) {
-            fmpz_divexact(g, g, precision_->power(i, 1));
-            fmpz_mul(h, h, precision_->power(i, 1));
-            --r.den_[i];
-        }
+    precision_->cancel(g, r.den_, h);  // h: the product of the cancelled factors
     if (!fmpz_is_one(h)) {
         fmpz_poly_scalar_divexact_fmpz(r.re_, r.re_, h);
         fmpz_poly_scalar_divexact_fmpz(r.im_, r.im_, h);

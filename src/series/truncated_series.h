@@ -46,6 +46,7 @@ public:
     long current = 1;
     std::vector<unsigned> factorize(const fmpz_t q) { return basis_.factorize(q); }
     const fmpz* power(std::size_t i, unsigned e) { return basis_.power(i, e); }
+    void cancel(fmpz_t common, std::vector<unsigned>& e, fmpz_t removed) { basis_.cancel(common, e, removed); }
 
 private:
     IntegerBasis basis_;
